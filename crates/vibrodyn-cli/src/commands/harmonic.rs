@@ -1,0 +1,134 @@
+//! `vibrodyn harmonic`: the linear frequency response of a machine description.
+
+use crate::cli::HarmonicArgs;
+use crate::error::CliError;
+use std::fs;
+use std::io::Write;
+use std::path::Path;
+use vibrodyn_description::MachineDescription;
+use vibrodyn_harmonic::{HarmonicResponse, HarmonicSolver, LinearModel};
+use vibrodyn_plot::{LinePlot, Series};
+
+/// Runs the command.
+pub fn run(args: &HarmonicArgs) -> Result<(), CliError> {
+    let machine = MachineDescription::from_path(&args.model)?;
+    let model = LinearModel::from_description(&machine);
+    let omegas = args.omega.points();
+    let responses = HarmonicSolver::new(&model).sweep(&omegas)?;
+    write_csv(&args.out, &model, &responses)?;
+    if let Some(png) = &args.plot {
+        plot(png, &machine, &model, &responses)?;
+    }
+    let best = responses
+        .iter()
+        .min_by(|a, b| {
+            a.foundation_force_amplitude_n()
+                .total_cmp(&b.foundation_force_amplitude_n())
+        })
+        .expect("an OmegaRange holds at least one point");
+    println!(
+        "{}: {} frequencies written to {}; smallest foundation force {:.4} N at {:.4} rad/s",
+        machine.machine.name,
+        responses.len(),
+        args.out.display(),
+        best.foundation_force_amplitude_n(),
+        best.omega_rad_s
+    );
+    Ok(())
+}
+
+/// The CSV header: frequency first, then forces, then each coordinate's amplitude and phase.
+pub fn header(model: &LinearModel) -> Vec<String> {
+    let mut h = vec![
+        "omega_rad_s".to_string(),
+        "frequency_hz".to_string(),
+        "foundation_force_N".to_string(),
+    ];
+    for (_, e) in model.grounded_elements() {
+        h.push(format!("ground_force_{}_N", e.name));
+    }
+    for name in &model.coordinate_names {
+        h.push(format!("{name}_amplitude_m"));
+        h.push(format!("{name}_phase_rad"));
+    }
+    h
+}
+
+fn row(r: &HarmonicResponse) -> Vec<String> {
+    let mut v = vec![
+        format!("{}", r.omega_rad_s),
+        format!("{:.10e}", r.omega_rad_s / (2.0 * std::f64::consts::PI)),
+        format!("{:.10e}", r.foundation_force_amplitude_n()),
+    ];
+    v.extend(
+        r.ground_forces
+            .iter()
+            .map(|g| format!("{:.10e}", g.amplitude_n())),
+    );
+    for i in 0..r.displacement.len() {
+        v.push(format!("{:.10e}", r.amplitude_m(i)));
+        v.push(format!("{:.10}", r.phase_rad(i)));
+    }
+    v
+}
+
+/// Writes the CSV through a temporary file, so an interrupted run never leaves a partial file.
+fn write_csv(
+    path: &Path,
+    model: &LinearModel,
+    responses: &[HarmonicResponse],
+) -> Result<(), CliError> {
+    let tmp = path.with_extension("csv.partial");
+    let write = || -> Result<(), Box<dyn std::error::Error>> {
+        let file = fs::File::create(&tmp)?;
+        let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
+        w.write_record(header(model))?;
+        for r in responses {
+            w.write_record(row(r))?;
+        }
+        w.into_inner().map_err(|e| e.to_string())?.flush()?;
+        fs::rename(&tmp, path)?;
+        Ok(())
+    };
+    write().map_err(|e| {
+        let _ = fs::remove_file(&tmp);
+        CliError::output(path, e)
+    })
+}
+
+fn plot(
+    png: &Path,
+    machine: &MachineDescription,
+    model: &LinearModel,
+    responses: &[HarmonicResponse],
+) -> Result<(), CliError> {
+    let mut p = LinePlot::new(
+        format!(
+            "{}: force transmitted to the foundation",
+            machine.machine.name
+        ),
+        "excitation frequency omega [rad/s]",
+        "force amplitude [N]",
+    )
+    .log_y(true)
+    .series(Series::new(
+        "foundation force (total)",
+        responses
+            .iter()
+            .map(|r| (r.omega_rad_s, r.foundation_force_amplitude_n()))
+            .collect(),
+    ));
+    if model.grounded_elements().count() > 1 {
+        for (k, (_, e)) in model.grounded_elements().enumerate() {
+            p = p.series(Series::new(
+                format!("via {}", e.name),
+                responses
+                    .iter()
+                    .map(|r| (r.omega_rad_s, r.ground_forces[k].amplitude_n()))
+                    .collect(),
+            ));
+        }
+    }
+    p.render_png(png, (1200, 800))?;
+    Ok(())
+}

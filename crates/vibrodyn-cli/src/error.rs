@@ -1,0 +1,40 @@
+//! Errors of the command line tool, each with its exit code.
+
+use std::path::PathBuf;
+
+/// Why a command failed.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// The machine description is missing or invalid.
+    #[error(transparent)]
+    Description(#[from] vibrodyn_description::DescriptionError),
+    /// The frequency response failed.
+    #[error(transparent)]
+    Harmonic(#[from] vibrodyn_harmonic::HarmonicError),
+    /// A figure could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] vibrodyn_plot::PlotError),
+    /// An output file could not be written.
+    #[error("cannot write `{path}`: {message}")]
+    Output {
+        /// The file.
+        path: PathBuf,
+        /// The reason.
+        message: String,
+    },
+}
+
+impl CliError {
+    /// Process exit code for this error.
+    pub fn exit_code(&self) -> u8 {
+        1
+    }
+
+    /// An output error for `path`.
+    pub fn output(path: &std::path::Path, e: impl std::fmt::Display) -> Self {
+        CliError::Output {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        }
+    }
+}

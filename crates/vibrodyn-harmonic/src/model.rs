@@ -1,0 +1,163 @@
+//! The linear model: mass matrix, spring–damper elements and harmonic loads in coordinate space.
+
+use nalgebra::{DMatrix, DVector};
+use vibrodyn_description::{DampingDescription, ExcitationKind, MachineDescription, GROUND};
+
+/// How a load's amplitude depends on the frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AmplitudeLaw {
+    /// `m e w^2` with the given unbalance `m e` in kg m.
+    Unbalance {
+        /// Static unbalance in kg m.
+        unbalance_kg_m: f64,
+    },
+    /// A constant amplitude in N.
+    Constant {
+        /// Amplitude in N.
+        amplitude_n: f64,
+    },
+}
+
+impl AmplitudeLaw {
+    /// Amplitude in N at `omega_rad_s`.
+    pub fn amplitude_n(&self, omega_rad_s: f64) -> f64 {
+        match *self {
+            AmplitudeLaw::Unbalance { unbalance_kg_m } => {
+                unbalance_kg_m * omega_rad_s * omega_rad_s
+            }
+            AmplitudeLaw::Constant { amplitude_n } => amplitude_n,
+        }
+    }
+}
+
+/// A harmonic load `A(w) cos(w t + phase)` distributed over the coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HarmonicLoad {
+    /// Name, from the description.
+    pub name: String,
+    /// Generalized force per unit amplitude (one entry per coordinate).
+    pub distribution: DVector<f64>,
+    /// Amplitude law.
+    pub amplitude: AmplitudeLaw,
+    /// Phase in rad.
+    pub phase_rad: f64,
+}
+
+/// A linear spring–damper acting on the elongation `coupling . x`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearElement {
+    /// Name, from the description.
+    pub name: String,
+    /// Elongation per unit of each coordinate.
+    pub coupling: DVector<f64>,
+    /// Stiffness in N/m.
+    pub stiffness_n_per_m: f64,
+    /// Damping law.
+    pub damping: DampingDescription,
+    /// For an element attached to the ground: the unit direction in the plane along which it pushes
+    /// the ground per unit of `(k + i w b) coupling . x`. None for an element between bodies.
+    pub ground_direction: Option<[f64; 2]>,
+}
+
+impl LinearElement {
+    /// Complex stiffness `(k, w b)` (real and imaginary parts) at `omega_rad_s`.
+    pub fn complex_stiffness(&self, omega_rad_s: f64) -> (f64, f64) {
+        (
+            self.stiffness_n_per_m,
+            self.damping
+                .loss_modulus_n_per_m(self.stiffness_n_per_m, omega_rad_s),
+        )
+    }
+}
+
+/// A linear model ready for the frequency-response solver.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearModel {
+    /// One name per coordinate.
+    pub coordinate_names: Vec<String>,
+    /// Mass matrix in kg (symmetric, positive definite).
+    pub mass: DMatrix<f64>,
+    /// Spring–damper elements.
+    pub elements: Vec<LinearElement>,
+    /// Harmonic loads.
+    pub loads: Vec<HarmonicLoad>,
+}
+
+impl LinearModel {
+    /// Number of coordinates.
+    pub fn dof(&self) -> usize {
+        self.coordinate_names.len()
+    }
+
+    /// The lumped model of a validated description: one coordinate per body along the line of
+    /// action (taken as the plane's x axis), springs acting on `x_from - x_to`.
+    pub fn from_description(machine: &MachineDescription) -> Self {
+        let n = machine.bodies.len();
+        let mass = DMatrix::from_diagonal(&DVector::from_iterator(
+            n,
+            machine.bodies.iter().map(|b| b.mass_kg),
+        ));
+        let unit = |name: &str| {
+            let mut v = DVector::zeros(n);
+            if let Some(i) = machine.body_index(name) {
+                v[i] = 1.0;
+            }
+            v
+        };
+        let elements = machine
+            .springs
+            .iter()
+            .map(|s| {
+                let coupling = unit(&s.from) - unit(&s.to);
+                // Force on the ground end is -(k + i w b) delta * d(delta)/d(x_ground); d(delta)/d(x)
+                // is +1 for `from`, -1 for `to`.
+                let ground_direction = if s.to == GROUND {
+                    Some([1.0, 0.0])
+                } else if s.from == GROUND {
+                    Some([-1.0, 0.0])
+                } else {
+                    None
+                };
+                LinearElement {
+                    name: s.name.clone(),
+                    coupling,
+                    stiffness_n_per_m: s.stiffness_n_per_m,
+                    damping: s.damping,
+                    ground_direction,
+                }
+            })
+            .collect();
+        let loads = machine
+            .excitations
+            .iter()
+            .map(|e| HarmonicLoad {
+                name: e.name.clone(),
+                distribution: unit(&e.body),
+                amplitude: match e.force {
+                    ExcitationKind::ConstantAmplitude { amplitude_n } => {
+                        AmplitudeLaw::Constant { amplitude_n }
+                    }
+                    // A validated description always resolves its unbalance.
+                    ExcitationKind::RotatingUnbalance { .. } => AmplitudeLaw::Unbalance {
+                        unbalance_kg_m: e.unbalance_kg_m().unwrap_or(0.0),
+                    },
+                },
+                phase_rad: e.phase_rad,
+            })
+            .collect();
+        LinearModel {
+            coordinate_names: machine.bodies.iter().map(|b| b.name.clone()).collect(),
+            mass,
+            elements,
+            loads,
+        }
+    }
+
+    /// Indices of the elements attached to the ground.
+    pub fn grounded_elements(&self) -> impl Iterator<Item = (usize, &LinearElement)> {
+        self.elements
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.ground_direction.is_some())
+    }
+}
