@@ -1,1 +1,45 @@
-fn main() {}
+//! Regenerates vibrodyn's validation report (`validation/report/`) with one command:
+//!
+//! ```text
+//! cargo run --release -p vibrodyn-validation
+//! ```
+//!
+//! Each study compares the model with an independent number (the paper, a closed form) and writes
+//! its figures, CSV data and a Markdown section; the numbers in the Markdown are computed in the
+//! same run, never typed in.
+
+mod fig4;
+mod report;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let out = root.join("report");
+    let examples = root.join("../examples");
+    let studies: Vec<String> = std::env::args().skip(1).collect();
+    let wanted = |name: &str| studies.is_empty() || studies.iter().any(|s| s == name || s == "all");
+    if let Some(bad) = studies
+        .iter()
+        .find(|s| !["all", "fig4"].contains(&s.as_str()))
+    {
+        eprintln!("error: unknown study `{bad}` (known: fig4, all)");
+        return ExitCode::from(2);
+    }
+    if let Err(e) = std::fs::create_dir_all(&out) {
+        eprintln!("error: cannot create {}: {e}", out.display());
+        return ExitCode::FAILURE;
+    }
+    if wanted("fig4") {
+        match fig4::run(&examples.join("fig4"), &out) {
+            Ok(summary) => println!("{summary}"),
+            Err(e) => {
+                eprintln!("error: fig4 study failed: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    println!("report written to {}", out.display());
+    ExitCode::SUCCESS
+}

@@ -26,7 +26,7 @@ pub struct HarmonicArgs {
     /// Machine description (TOML).
     pub model: PathBuf,
     /// Excitation frequencies `start:stop:step` in rad/s, e.g. `10:200:0.1`.
-    #[arg(long, value_parser = parse_range)]
+    #[arg(long, value_parser = parse_range, allow_hyphen_values = true)]
     pub omega: OmegaRange,
     /// CSV file to write (one row per frequency; SI units in the header).
     #[arg(long)]

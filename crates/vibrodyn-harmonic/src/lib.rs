@@ -43,6 +43,7 @@
 
 mod error;
 mod model;
+mod modes;
 mod range;
 mod response;
 mod solver;

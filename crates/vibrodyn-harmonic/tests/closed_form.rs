@@ -7,35 +7,53 @@ use std::f64::consts::PI;
 use vibrodyn_description::MachineDescription;
 use vibrodyn_harmonic::{HarmonicSolver, LinearModel};
 
-/// Closed form of eq. (1): trough m1 on k1 (b1) to the frame m2, frame on k2 (b2) to the ground,
-/// force amplitude `p` on the frame. Returns (X1, X2, F) with F from eq. (2a).
-fn two_mass_closed_form(
+/// The paper's two-mass system: trough m1 on k1 (psi1) to the frame m2, frame on k2 (psi2) to the
+/// ground, unbalance `me` on the frame.
+#[derive(Debug, Clone, Copy)]
+struct TwoMass {
     m1: f64,
     m2: f64,
     k1: f64,
     k2: f64,
-    b1: f64,
-    b2: f64,
-    w: f64,
-    p: f64,
-) -> (Complex64, Complex64, f64) {
-    // Denominator of eq. (2), expanded as printed.
-    let re =
-        m1 * m2 * w.powi(4) - m1 * w * w * (k1 + k2) - m2 * w * w * k1 + k1 * k2 - b1 * b2 * w * w;
-    let im = -(m1 * w.powi(3) * (b1 + b2) - k1 * b2 * w + m2 * w.powi(3) * b1 - b1 * k2 * w);
-    let d = Complex64::new(re, im);
-    let k1c = Complex64::new(k1, b1 * w);
-    // Eq. (2) prints X1 = -P (k1 + i b1 w)^2 / (D (k1 + i b1 w)); the minus sign is a misprint (the
-    // first row of eq. 1 gives X1 (k1c - m1 w^2) = k1c X2, so X1 = k1c P / D).
-    let x1 = p * k1c / d;
-    let x2 = p * Complex64::new(-m1 * w * w + k1, b1 * w) / d;
-    let f = x2.norm() * (k2 * k2 + b2 * b2 * w * w).sqrt();
-    (x1, x2, f)
+    psi1: f64,
+    psi2: f64,
+    me: f64,
 }
 
-fn two_mass_toml(m1: f64, m2: f64, k1: f64, k2: f64, psi1: f64, psi2: f64, me: f64) -> String {
-    format!(
-        r#"
+impl TwoMass {
+    /// Closed form of eq. (1) at `w`: (X1, X2, F) with F from eq. (2a).
+    fn closed_form(&self, w: f64) -> (Complex64, Complex64, f64) {
+        let TwoMass { m1, m2, k1, k2, .. } = *self;
+        let b1 = self.psi1 * k1 / (2.0 * PI * w);
+        let b2 = self.psi2 * k2 / (2.0 * PI * w);
+        let p = self.me * w * w;
+        // Denominator of eq. (2), expanded as printed.
+        let re = m1 * m2 * w.powi(4) - m1 * w * w * (k1 + k2) - m2 * w * w * k1 + k1 * k2
+            - b1 * b2 * w * w;
+        let im = -(m1 * w.powi(3) * (b1 + b2) - k1 * b2 * w + m2 * w.powi(3) * b1 - b1 * k2 * w);
+        let d = Complex64::new(re, im);
+        let k1c = Complex64::new(k1, b1 * w);
+        // Eq. (2) prints X1 = -P (k1 + i b1 w)^2 / (D (k1 + i b1 w)); the minus sign is a misprint
+        // (the first row of eq. 1 gives X1 (k1c - m1 w^2) = k1c X2, so X1 = k1c P / D).
+        let x1 = p * k1c / d;
+        let x2 = p * Complex64::new(-m1 * w * w + k1, b1 * w) / d;
+        let f = x2.norm() * (k2 * k2 + b2 * b2 * w * w).sqrt();
+        (x1, x2, f)
+    }
+
+    /// The same machine as a vibrodyn description.
+    fn toml(&self) -> String {
+        let TwoMass {
+            m1,
+            m2,
+            k1,
+            k2,
+            psi1,
+            psi2,
+            me,
+        } = *self;
+        format!(
+            r#"
 [machine]
 name = "two_mass"
 [[body]]
@@ -61,7 +79,14 @@ name = "vibrators"
 body = "frame"
 force = {{ kind = "rotating_unbalance", unbalance_kg_m = {me:e} }}
 "#
-    )
+        )
+    }
+
+    fn model(&self) -> LinearModel {
+        LinearModel::from_description(
+            &MachineDescription::from_toml_str(&self.toml(), "two_mass").unwrap(),
+        )
+    }
 }
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -77,13 +102,9 @@ proptest! {
         psi1 in 0.0f64..0.5, psi2 in 0.0f64..0.5,
         me in 0.01f64..50.0, w in 1.0f64..400.0,
     ) {
-        let machine = MachineDescription::from_toml_str(
-            &two_mass_toml(m1, m2, k1, k2, psi1, psi2, me), "random").unwrap();
-        let model = LinearModel::from_description(&machine);
-        let r = HarmonicSolver::new(&model).solve(w).unwrap();
-        let b1 = psi1 * k1 / (2.0 * PI * w);
-        let b2 = psi2 * k2 / (2.0 * PI * w);
-        let (x1, x2, f) = two_mass_closed_form(m1, m2, k1, k2, b1, b2, w, me * w * w);
+        let machine = TwoMass { m1, m2, k1, k2, psi1, psi2, me };
+        let r = HarmonicSolver::new(&machine.model()).solve(w).unwrap();
+        let (x1, x2, f) = machine.closed_form(w);
         // Complex phasors, not only moduli: the phases agree too.
         prop_assert!((r.displacement[0] - x1).norm() <= 1e-9 * x1.norm(), "X1 {} vs {}", r.displacement[0], x1);
         prop_assert!((r.displacement[1] - x2).norm() <= 1e-9 * x2.norm(), "X2 {} vs {}", r.displacement[1], x2);
@@ -213,4 +234,28 @@ fn peak_magnitude_of_planar_phasors() {
         })
         .fold(0.0, f64::max);
     assert!(rel(peak_magnitude(f), brute) < 1e-8);
+}
+
+#[test]
+fn natural_frequencies_of_two_mass_system() {
+    // Closed form: w^2 = roots of m1 m2 w^4 - (m1 (k1 + k2) + m2 k1) w^2 + k1 k2 = 0.
+    let (m1, m2, k1, k2) = (3700.0f64, 2600.0f64, 42171481.0f64, 2328000.0f64);
+    let machine = TwoMass {
+        m1,
+        m2,
+        k1,
+        k2,
+        psi1: 0.09,
+        psi2: 0.14,
+        me: 1.0,
+    };
+    let w = machine.model().natural_frequencies_rad_s().unwrap();
+    let (a, b, c) = (m1 * m2, -(m1 * (k1 + k2) + m2 * k1), k1 * k2);
+    let disc = (b * b - 4.0 * a * c).sqrt();
+    let lo = ((-b - disc) / (2.0 * a)).sqrt();
+    let hi = ((-b + disc) / (2.0 * a)).sqrt();
+    assert!(
+        rel(w[0], lo) < 1e-12 && rel(w[1], hi) < 1e-12,
+        "{w:?} vs {lo} {hi}"
+    );
 }

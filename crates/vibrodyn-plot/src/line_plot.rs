@@ -7,6 +7,9 @@ use std::sync::Once;
 
 static FONT: Once = Once::new();
 
+/// A closed interval `(low, high)` of an axis.
+type Interval = (f64, f64);
+
 fn register_font() {
     FONT.call_once(|| {
         // The bytes are a valid TTF shipped by the `dejavu` crate; failure would be a packaging bug.
@@ -125,7 +128,7 @@ impl LinePlot {
         x.is_finite() && y.is_finite() && (!self.log_x || x > 0.0) && (!self.log_y || y > 0.0)
     }
 
-    fn bounds(&self) -> Result<((f64, f64), (f64, f64)), PlotError> {
+    fn bounds(&self) -> Result<(Interval, Interval), PlotError> {
         let mut xs = (f64::INFINITY, f64::NEG_INFINITY);
         let mut ys = (f64::INFINITY, f64::NEG_INFINITY);
         for &(x, y) in self.series.iter().flat_map(|s| s.points.iter()) {
