@@ -1,0 +1,89 @@
+//! Measured convergence orders of the fixed-step schemes.
+
+use crate::common::{run, sci, slope, Duffing, Oscillator};
+
+fn with_step(name: &str, h: f64) -> String {
+    let sep = if name.contains(':') { ',' } else { ':' };
+    format!("{name}{sep}step_s={h}")
+}
+
+fn order_on_oscillator(name: &str, hs: &[f64]) -> f64 {
+    let osc = Oscillator {
+        omega: 1.0,
+        zeta: 0.05,
+    };
+    let t_end = 5.0;
+    let (qe, ve) = osc.exact(t_end);
+    let errs: Vec<f64> = hs
+        .iter()
+        .map(|h| {
+            let (s, _) = run(
+                &mut osc.clone(),
+                &with_step(name, *h),
+                t_end,
+                &[1.0],
+                &[0.0],
+            );
+            ((s.q[0] - qe).powi(2) + (s.v[0] - ve).powi(2)).sqrt()
+        })
+        .collect();
+    let p = slope(hs, &errs);
+    eprintln!(
+        "damped oscillator {name}: h = {hs:?}, errors = {}, order = {p:.3}",
+        sci(&errs)
+    );
+    p
+}
+
+fn order_on_duffing(name: &str, hs: &[f64]) -> f64 {
+    let t_end = 5.0;
+    let (reference, _) = run(&mut Duffing, "rk4:step_s=1e-4", t_end, &[1.0], &[0.0]);
+    let errs: Vec<f64> = hs
+        .iter()
+        .map(|h| {
+            let (s, _) = run(&mut Duffing, &with_step(name, *h), t_end, &[1.0], &[0.0]);
+            ((s.q[0] - reference.q[0]).powi(2) + (s.v[0] - reference.v[0]).powi(2)).sqrt()
+        })
+        .collect();
+    let p = slope(hs, &errs);
+    eprintln!(
+        "duffing {name}: h = {hs:?}, errors = {}, order = {p:.3}",
+        sci(&errs)
+    );
+    p
+}
+
+#[test]
+fn rk4_is_fourth_order() {
+    let p = order_on_oscillator("rk4", &[0.2, 0.1, 0.05, 0.025]);
+    assert!((p - 4.0).abs() < 0.2, "order {p}");
+    let p = order_on_duffing("rk4", &[0.2, 0.1, 0.05, 0.025]);
+    assert!((p - 4.0).abs() < 0.2, "order {p}");
+}
+
+#[test]
+fn velocity_verlet_is_second_order_even_with_damping() {
+    let p = order_on_oscillator("velocity_verlet", &[0.1, 0.05, 0.025, 0.0125]);
+    assert!((p - 2.0).abs() < 0.2, "order {p}");
+    let p = order_on_duffing("velocity_verlet", &[0.1, 0.05, 0.025, 0.0125]);
+    assert!((p - 2.0).abs() < 0.2, "order {p}");
+}
+
+#[test]
+fn symplectic_euler_is_first_order() {
+    let p = order_on_oscillator("symplectic_euler", &[0.02, 0.01, 0.005, 0.0025]);
+    assert!((p - 1.0).abs() < 0.2, "order {p}");
+    let p = order_on_duffing("symplectic_euler", &[0.02, 0.01, 0.005, 0.0025]);
+    assert!((p - 1.0).abs() < 0.2, "order {p}");
+}
+
+#[test]
+fn hht_alpha_is_second_order() {
+    for alpha in [0.0, -0.1, -0.3] {
+        let name = format!("hht_alpha:alpha={alpha},newton_tol=1e-13");
+        let p = order_on_oscillator(&name, &[0.1, 0.05, 0.025, 0.0125]);
+        assert!((p - 2.0).abs() < 0.2, "alpha {alpha}: order {p}");
+        let p = order_on_duffing(&name, &[0.1, 0.05, 0.025, 0.0125]);
+        assert!((p - 2.0).abs() < 0.2, "alpha {alpha}: order {p}");
+    }
+}
