@@ -1,6 +1,7 @@
 //! The linear model: mass matrix, spring–damper elements and harmonic loads in coordinate space.
 
 use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
 use vibrodyn_description::{DampingDescription, ExcitationKind, MachineDescription, GROUND};
 
 /// How a load's amplitude depends on the frequency.
@@ -30,17 +31,17 @@ impl AmplitudeLaw {
     }
 }
 
-/// A harmonic load `A(w) cos(w t + phase)` distributed over the coordinates.
+/// A harmonic load `Re(A(w) D e^{i w t})` distributed over the coordinates: `D` holds the
+/// generalized force phasor per unit amplitude (a real vector times `e^{i phase}` for a force along
+/// one line; a complex one for a rotating force seen by several coordinates).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HarmonicLoad {
     /// Name, from the description.
     pub name: String,
-    /// Generalized force per unit amplitude (one entry per coordinate).
-    pub distribution: DVector<f64>,
+    /// Generalized force phasor per unit amplitude (one entry per coordinate).
+    pub distribution: DVector<Complex64>,
     /// Amplitude law.
     pub amplitude: AmplitudeLaw,
-    /// Phase in rad.
-    pub phase_rad: f64,
 }
 
 /// A linear spring–damper acting on the elongation `coupling . x`.
@@ -70,7 +71,8 @@ impl LinearElement {
     }
 }
 
-/// A linear model ready for the frequency-response solver.
+/// A linear model ready for the frequency-response solver:
+/// `(-w^2 M + i w C_x + K_x + sum_e (k_e + i w b_e) c_e c_e^T) X = sum_l A_l(w) D_l`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearModel {
     /// One name per coordinate.
@@ -79,6 +81,11 @@ pub struct LinearModel {
     pub mass: DMatrix<f64>,
     /// Spring–damper elements.
     pub elements: Vec<LinearElement>,
+    /// Stiffness not carried by the elements (gravity, geometric and gyroscopic terms of a
+    /// linearized multibody model); zero for a lumped model.
+    pub extra_stiffness: DMatrix<f64>,
+    /// Viscous damping not carried by the elements (e.g. Coriolis terms of spinning rotors).
+    pub extra_damping: DMatrix<f64>,
     /// Harmonic loads.
     pub loads: Vec<HarmonicLoad>,
 }
@@ -132,7 +139,7 @@ impl LinearModel {
             .iter()
             .map(|e| HarmonicLoad {
                 name: e.name.clone(),
-                distribution: unit(&e.body),
+                distribution: unit(&e.body).map(|x| Complex64::from_polar(x, e.phase_rad)),
                 amplitude: match e.force {
                     ExcitationKind::ConstantAmplitude { amplitude_n } => {
                         AmplitudeLaw::Constant { amplitude_n }
@@ -142,13 +149,14 @@ impl LinearModel {
                         unbalance_kg_m: e.unbalance_kg_m().unwrap_or(0.0),
                     },
                 },
-                phase_rad: e.phase_rad,
             })
             .collect();
         LinearModel {
             coordinate_names: machine.bodies.iter().map(|b| b.name.clone()).collect(),
             mass,
             elements,
+            extra_stiffness: DMatrix::zeros(n, n),
+            extra_damping: DMatrix::zeros(n, n),
             loads,
         }
     }

@@ -1,15 +1,14 @@
 //! Undamped natural frequencies of a linear model (the resonances a sweep will show).
 
 use crate::LinearModel;
-use nalgebra::{DMatrix, SymmetricEigen};
+use nalgebra::SymmetricEigen;
 
 impl LinearModel {
     /// The undamped natural frequencies in rad/s, ascending: `sqrt` of the eigenvalues of
-    /// `K v = w^2 M v`, with `K = sum_e k_e c_e c_e^T`. Rigid-body modes give 0. Returns None when
+    /// `K v = w^2 M v`, with `K = K_x + sum_e k_e c_e c_e^T` (symmetrized). Rigid-body modes give 0. Returns None when
     /// the mass matrix is not positive definite.
     pub fn natural_frequencies_rad_s(&self) -> Option<Vec<f64>> {
-        let n = self.dof();
-        let mut k = DMatrix::<f64>::zeros(n, n);
+        let mut k = self.extra_stiffness.clone();
         for e in &self.elements {
             k += &e.coupling * e.coupling.transpose() * e.stiffness_n_per_m;
         }

@@ -16,13 +16,18 @@ impl<'a> HarmonicSolver<'a> {
         HarmonicSolver { model }
     }
 
-    /// The dynamic stiffness matrix `-w^2 M + sum_e (k_e + i w b_e) c_e c_e^T` at `omega_rad_s`.
+    /// The dynamic stiffness matrix `-w^2 M + K_x + i w C_x + sum_e (k_e + i w b_e) c_e c_e^T` at
+    /// `omega_rad_s`.
     pub fn dynamic_stiffness(&self, omega_rad_s: f64) -> DMatrix<Complex64> {
         let m = self.model;
         let n = m.dof();
         let w2 = omega_rad_s * omega_rad_s;
-        let mut z =
-            DMatrix::<Complex64>::from_fn(n, n, |i, j| Complex64::new(-w2 * m.mass[(i, j)], 0.0));
+        let mut z = DMatrix::<Complex64>::from_fn(n, n, |i, j| {
+            Complex64::new(
+                m.extra_stiffness[(i, j)] - w2 * m.mass[(i, j)],
+                omega_rad_s * m.extra_damping[(i, j)],
+            )
+        });
         for e in &m.elements {
             let (k, loss) = e.complex_stiffness(omega_rad_s);
             let kc = Complex64::new(k, loss);
@@ -43,10 +48,9 @@ impl<'a> HarmonicSolver<'a> {
         let n = self.model.dof();
         let mut f = DVector::<Complex64>::zeros(n);
         for load in &self.model.loads {
-            let amp =
-                Complex64::from_polar(load.amplitude.amplitude_n(omega_rad_s), load.phase_rad);
+            let amp = load.amplitude.amplitude_n(omega_rad_s);
             for i in 0..n {
-                f[i] += amp * load.distribution[i];
+                f[i] += load.distribution[i] * amp;
             }
         }
         f

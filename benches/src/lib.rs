@@ -1,0 +1,19 @@
+//! Shared workloads of the vibrodyn benchmarks (criterion benches and the `vibrodyn-bench` table).
+//!
+//! Everything a benchmark runs is built here, once, so that the criterion benches in `benches/`
+//! and the ratio table of `vibrodyn-bench` measure exactly the same work:
+//!
+//! - [`two_mass`]: the linear two-mass vibratory machine as a
+//!   [`vibrodyn_integrate::SecondOrderSystem`], and one integration run per scheme;
+//! - [`harmonic`]: the Frahm conveyor of `examples/fig4`, the 1901-point sweep and random
+//!   n-DOF chains for the frequency-response solver;
+//! - [`timing`]: the repeat-and-take-the-median timer of `vibrodyn-bench`;
+//! - [`cli`]: the argument parser of `vibrodyn-bench`.
+//!
+//! No test of this crate times anything: timing lives in the benches and the bench command only.
+#![warn(missing_docs)]
+
+pub mod cli;
+pub mod harmonic;
+pub mod timing;
+pub mod two_mass;

@@ -1,0 +1,248 @@
+//! Equations of motion `M(q) q'' = Q(t, q, q')`, assembled from the bodies' Jacobians:
+//!
+//! ```text
+//! M = sum_b m_b (J_x^T J_x + J_y^T J_y) + I_b J_th^T J_th
+//! Q = sum_b J_b^T m_b (g - a_bias,b) - I_b J_th^T al_bias,b + sum_e Q_e
+//! ```
+//!
+//! where `a_bias` are the accelerations at `q'' = 0`. [`MachineSystem`] exposes a model to the
+//! integrators of `vibrodyn-integrate`.
+
+use crate::elements::Eval;
+use crate::{Kinematics, Model, SimulationError};
+use nalgebra::DMatrix;
+use vibrodyn_integrate::SecondOrderSystem;
+
+/// Workspace for evaluating a model's dynamics (allocated once).
+#[derive(Debug, Clone)]
+pub struct Dynamics {
+    kin: Kinematics,
+    mass: DMatrix<f64>,
+    factor: DMatrix<f64>,
+    force: Vec<f64>,
+}
+
+impl Dynamics {
+    /// A workspace for `model`.
+    pub fn new(model: &Model) -> Self {
+        let n = model.dof();
+        Dynamics {
+            kin: Kinematics::new(model),
+            mass: DMatrix::zeros(n, n),
+            factor: DMatrix::zeros(n, n),
+            force: vec![0.0; n],
+        }
+    }
+
+    /// Kinematics of the last update.
+    pub fn kinematics(&self) -> &Kinematics {
+        &self.kin
+    }
+
+    /// Updates the kinematics at `(t, q, v)`.
+    pub fn update(&mut self, model: &Model, t: f64, q: &[f64], v: &[f64]) {
+        self.kin.update(model, t, q, v);
+    }
+
+    /// The element view of the last update.
+    pub fn eval<'a>(&'a self, model: &Model, t: f64, q: &'a [f64], v: &'a [f64]) -> Eval<'a> {
+        Eval {
+            t,
+            q,
+            v,
+            kin: &self.kin,
+            omega_excitation_rad_s: model.excitation_frequency(v),
+        }
+    }
+
+    fn assemble_mass(&mut self, model: &Model) {
+        let n = model.dof();
+        self.mass.fill(0.0);
+        for (b, k) in model.bodies.iter().zip(&self.kin.bodies) {
+            for i in 0..n {
+                let (xi, yi, ti) = (k.jx[i], k.jy[i], k.jth[i]);
+                if xi == 0.0 && yi == 0.0 && ti == 0.0 {
+                    continue;
+                }
+                for j in 0..n {
+                    self.mass[(i, j)] +=
+                        b.mass_kg * (xi * k.jx[j] + yi * k.jy[j]) + b.inertia_kg_m2 * ti * k.jth[j];
+                }
+            }
+        }
+    }
+
+    /// The mass matrix at `(t, q, v)` (prescribed motions may depend on `t`).
+    pub fn mass_matrix(&mut self, model: &Model, t: f64, q: &[f64], v: &[f64]) -> DMatrix<f64> {
+        self.update(model, t, q, v);
+        self.assemble_mass(model);
+        self.mass.clone()
+    }
+
+    /// Inertial bias and gravity part of `Q` (no elements), added to `out`; kinematics must be current.
+    fn add_body_forces(&self, model: &Model, out: &mut [f64]) {
+        let g = model.gravity;
+        for (b, k) in model.bodies.iter().zip(&self.kin.bodies) {
+            let fx = b.mass_kg * (g[0] - k.a_bias[0]);
+            let fy = b.mass_kg * (g[1] - k.a_bias[1]);
+            let tau = -b.inertia_kg_m2 * k.alpha_bias;
+            for (i, o) in out.iter_mut().enumerate() {
+                *o += fx * k.jx[i] + fy * k.jy[i] + tau * k.jth[i];
+            }
+        }
+    }
+
+    /// The generalized force `Q(t, q, v)` (inertial bias, gravity and all elements) into `out`.
+    pub fn generalized_force(
+        &mut self,
+        model: &Model,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        out: &mut [f64],
+    ) {
+        self.update(model, t, q, v);
+        out.iter_mut().for_each(|x| *x = 0.0);
+        self.add_body_forces(model, out);
+        let e = self.eval(model, t, q, v);
+        for el in &model.elements {
+            el.add_force(&e, out);
+        }
+    }
+
+    /// Like [`Self::generalized_force`] but without the force elements (bodies and gravity only).
+    pub fn body_force(&mut self, model: &Model, t: f64, q: &[f64], v: &[f64], out: &mut [f64]) {
+        self.update(model, t, q, v);
+        out.iter_mut().for_each(|x| *x = 0.0);
+        self.add_body_forces(model, out);
+    }
+
+    /// Solves `M q'' = Q` at `(t, q, v)` into `a`.
+    pub fn acceleration(
+        &mut self,
+        model: &Model,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        a: &mut [f64],
+    ) -> Result<(), SimulationError> {
+        let mut force = std::mem::take(&mut self.force);
+        self.generalized_force(model, t, q, v, &mut force);
+        self.assemble_mass(model);
+        self.factor.copy_from(&self.mass);
+        let ok = cholesky_in_place(&mut self.factor);
+        a.copy_from_slice(&force);
+        self.force = force;
+        if !ok {
+            return Err(SimulationError::SingularMass { t_s: t });
+        }
+        cholesky_solve(&self.factor, a);
+        Ok(())
+    }
+
+    /// Sum of the forces the elements pass to the ground at `(t, q, v)`, N (world frame).
+    pub fn ground_force(&mut self, model: &Model, t: f64, q: &[f64], v: &[f64]) -> [f64; 2] {
+        self.update(model, t, q, v);
+        let e = self.eval(model, t, q, v);
+        let mut f = [0.0; 2];
+        for el in &model.elements {
+            if let Some(g) = el.ground_force(&e) {
+                f[0] += g[0];
+                f[1] += g[1];
+            }
+        }
+        f
+    }
+}
+
+/// In-place Cholesky factorisation (lower triangle holds L); false if not positive definite.
+fn cholesky_in_place(a: &mut DMatrix<f64>) -> bool {
+    let n = a.nrows();
+    for j in 0..n {
+        let mut d = a[(j, j)];
+        for k in 0..j {
+            d -= a[(j, k)] * a[(j, k)];
+        }
+        if !(d > 0.0 && d.is_finite()) {
+            return false;
+        }
+        let l = d.sqrt();
+        a[(j, j)] = l;
+        for i in j + 1..n {
+            let mut s = a[(i, j)];
+            for k in 0..j {
+                s -= a[(i, k)] * a[(j, k)];
+            }
+            a[(i, j)] = s / l;
+        }
+    }
+    true
+}
+
+/// Solves `L L^T x = b` in place with the factor of [`cholesky_in_place`].
+fn cholesky_solve(l: &DMatrix<f64>, b: &mut [f64]) {
+    let n = b.len();
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[(i, k)] * b[k];
+        }
+        b[i] = s / l[(i, i)];
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in i + 1..n {
+            s -= l[(k, i)] * b[k];
+        }
+        b[i] = s / l[(i, i)];
+    }
+}
+
+/// A model as a [`SecondOrderSystem`] for the integrators. A singular mass matrix makes the
+/// acceleration NaN, which the integrators' divergence detection stops on; the reason is kept in
+/// [`MachineSystem::last_error`].
+#[derive(Debug)]
+pub struct MachineSystem<'a> {
+    model: &'a Model,
+    dynamics: Dynamics,
+    /// The last evaluation error, if any.
+    pub last_error: Option<SimulationError>,
+}
+
+impl<'a> MachineSystem<'a> {
+    /// Wraps `model`.
+    pub fn new(model: &'a Model) -> Self {
+        MachineSystem {
+            model,
+            dynamics: Dynamics::new(model),
+            last_error: None,
+        }
+    }
+
+    /// The model.
+    pub fn model(&self) -> &'a Model {
+        self.model
+    }
+
+    /// The workspace (e.g. to evaluate ground forces at output times).
+    pub fn dynamics(&mut self) -> &mut Dynamics {
+        &mut self.dynamics
+    }
+}
+
+impl SecondOrderSystem for MachineSystem<'_> {
+    fn dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    fn acceleration(&mut self, t: f64, q: &[f64], v: &[f64], a_out: &mut [f64]) {
+        if let Err(e) = self.dynamics.acceleration(self.model, t, q, v, a_out) {
+            a_out.iter_mut().for_each(|x| *x = f64::NAN);
+            self.last_error = Some(e);
+        }
+    }
+
+    fn coordinate_name(&self, i: usize) -> Option<String> {
+        self.model.coordinates.get(i).map(|c| c.name.clone())
+    }
+}
