@@ -82,7 +82,7 @@ pub fn random_chain(n: usize, seed: u64) -> Result<MachineDescription, String> {
         .map(|i| BodyDescription {
             name: name(i),
             mass_kg: rng.uniform(100.0, 5000.0),
-            note: None,
+            ..Default::default()
         })
         .collect();
     let mut springs = Vec::with_capacity(2 * n);
@@ -94,7 +94,7 @@ pub fn random_chain(n: usize, seed: u64) -> Result<MachineDescription, String> {
                 to: name(i),
                 stiffness_n_per_m: rng.uniform(1e6, 5e7),
                 damping: damping(&mut rng),
-                note: None,
+                ..Default::default()
             });
         }
         springs.push(SpringDescription {
@@ -103,7 +103,7 @@ pub fn random_chain(n: usize, seed: u64) -> Result<MachineDescription, String> {
             to: GROUND.to_string(),
             stiffness_n_per_m: rng.uniform(1e5, 5e6),
             damping: damping(&mut rng),
-            note: None,
+            ..Default::default()
         });
     }
     let machine = MachineDescription {
@@ -112,6 +112,7 @@ pub fn random_chain(n: usize, seed: u64) -> Result<MachineDescription, String> {
             description: Some(format!(
                 "{n} random masses in series, each on a ground spring"
             )),
+            ..Default::default()
         },
         bodies,
         springs,
@@ -124,6 +125,7 @@ pub fn random_chain(n: usize, seed: u64) -> Result<MachineDescription, String> {
             },
             note: None,
         }],
+        ..Default::default()
     };
     let origin = format!("random_chain({n})");
     machine.validate(&origin).map_err(|e| e.to_string())?;

@@ -8,6 +8,9 @@ pub enum CliError {
     /// The machine description is missing or invalid.
     #[error(transparent)]
     Description(#[from] vibrodyn_description::DescriptionError),
+    /// The machine could not be linearized.
+    #[error(transparent)]
+    Analysis(#[from] vibrodyn_mbs::AnalysisError),
     /// The frequency response failed.
     #[error(transparent)]
     Harmonic(#[from] vibrodyn_harmonic::HarmonicError),

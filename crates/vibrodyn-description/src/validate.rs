@@ -1,6 +1,9 @@
 //! The rules a machine description must satisfy, each reported with the key it concerns.
 
-use crate::{DampingDescription, DescriptionError, ExcitationKind, MachineDescription, GROUND};
+use crate::{
+    CoordinateSource, DampingDescription, DescriptionError, ExcitationFrequencyDescription,
+    ExcitationKind, JointKind, MachineDescription, SpringGeometryDescription, GROUND,
+};
 use std::collections::HashSet;
 
 struct Checker<'a> {
@@ -43,6 +46,58 @@ impl Checker<'_> {
         }
     }
 
+    fn finite_pair(&self, key: String, value: [f64; 2]) -> Result<(), DescriptionError> {
+        if value.iter().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(self.fail(key, format!("must be finite (got {value:?})")))
+        }
+    }
+
+    fn parent(
+        &self,
+        key: String,
+        parent: &str,
+        child: &str,
+        machine: &MachineDescription,
+    ) -> Result<(), DescriptionError> {
+        if parent == child {
+            return Err(self.fail(key, format!("body `{child}` cannot be its own parent")));
+        }
+        if parent != GROUND && machine.body_index(parent).is_none() {
+            return Err(self.fail(
+                key,
+                format!(
+                    "refers to unknown body `{parent}` (known: {}, {GROUND})",
+                    known(machine)
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    fn coordinate(&self, key: String, source: &CoordinateSource) -> Result<(), DescriptionError> {
+        match source {
+            CoordinateSource::Own => Ok(()),
+            CoordinateSource::Shared { coordinate, ratio } => {
+                if coordinate.trim().is_empty() {
+                    return Err(self.fail(format!("{key}.coordinate"), "must not be empty"));
+                }
+                if !(ratio.is_finite() && *ratio != 0.0) {
+                    return Err(self.fail(
+                        format!("{key}.ratio"),
+                        format!("must be finite and non-zero (got {ratio})"),
+                    ));
+                }
+                Ok(())
+            }
+            CoordinateSource::PrescribedRate { initial, rate } => {
+                self.finite(format!("{key}.initial"), *initial)?;
+                self.finite(format!("{key}.rate"), *rate)
+            }
+        }
+    }
+
     fn name(
         &self,
         key: String,
@@ -78,8 +133,119 @@ pub(crate) fn validate(machine: &MachineDescription, origin: &str) -> Result<(),
             ));
         }
         c.positive(format!("body[{i}].mass_kg"), body.mass_kg)?;
+        c.non_negative(format!("body[{i}].inertia_kg_m2"), body.inertia_kg_m2)?;
+        for (point, at) in &body.points {
+            c.finite_pair(format!("body[{i}].points.{point}"), *at)?;
+        }
     }
-    let end_exists = |name: &str| name == GROUND || body_names.contains(name);
+    for (i, rotor) in machine.rotors.iter().enumerate() {
+        c.name(format!("rotor[{i}].name"), &rotor.name, &mut body_names)?;
+    }
+    for (i, body) in machine.bodies.iter().enumerate() {
+        if let Some(joint) = &body.joint {
+            let key = |k: &str| format!("body[{i}].joint.{k}");
+            c.parent(key("parent"), &joint.parent, &body.name, machine)?;
+            c.finite_pair(key("at_parent_m"), joint.at_parent_m)?;
+            c.finite_pair(key("at_child_m"), joint.at_child_m)?;
+            c.finite(key("angle_offset_rad"), joint.angle_offset_rad)?;
+            match (joint.kind, joint.axis_angle_rad) {
+                (JointKind::Prismatic, None) => {
+                    return Err(c.fail(key("axis_angle_rad"), "a prismatic joint needs its axis"))
+                }
+                (JointKind::Prismatic, Some(a)) => c.finite(key("axis_angle_rad"), a)?,
+                (_, Some(_)) => {
+                    return Err(c.fail(key("axis_angle_rad"), "only a prismatic joint has an axis"))
+                }
+                _ => {}
+            }
+            let single = matches!(joint.kind, JointKind::Prismatic | JointKind::Revolute);
+            if !single && joint.coordinate != CoordinateSource::Own {
+                return Err(c.fail(
+                    key("coordinate"),
+                    "only prismatic and revolute joints take a shared or prescribed coordinate",
+                ));
+            }
+            c.coordinate(key("coordinate"), &joint.coordinate)?;
+        }
+    }
+    for (i, rotor) in machine.rotors.iter().enumerate() {
+        let key = |k: &str| format!("rotor[{i}].{k}");
+        if machine.body_index(&rotor.body).is_none() {
+            return Err(c.fail(
+                key("body"),
+                format!(
+                    "refers to unknown body `{}` (known: {})",
+                    rotor.body,
+                    known(machine)
+                ),
+            ));
+        }
+        c.finite_pair(key("at_m"), rotor.at_m)?;
+        c.positive(key("mass_kg"), rotor.mass_kg)?;
+        c.non_negative(key("eccentricity_m"), rotor.eccentricity_m)?;
+        c.non_negative(key("polar_inertia_kg_m2"), rotor.polar_inertia_kg_m2)?;
+        c.finite(key("angle_offset_rad"), rotor.angle_offset_rad)?;
+        c.coordinate(key("coordinate"), &rotor.coordinate)?;
+    }
+    let rotor_exists = |name: &str| machine.rotors.iter().any(|r| r.name == name);
+    let mut drive_names = HashSet::new();
+    for (i, motor) in machine.motors.iter().enumerate() {
+        let key = |k: &str| format!("motor[{i}].{k}");
+        c.name(key("name"), &motor.name, &mut drive_names)?;
+        if !rotor_exists(&motor.rotor) {
+            return Err(c.fail(
+                key("rotor"),
+                format!("refers to unknown rotor `{}`", motor.rotor),
+            ));
+        }
+        c.positive(key("stall_torque_n_m"), motor.stall_torque_n_m)?;
+        c.finite(
+            key("synchronous_speed_rad_s"),
+            motor.synchronous_speed_rad_s,
+        )?;
+        c.finite(key("stall_speed_rad_s"), motor.stall_speed_rad_s)?;
+        if motor.stall_speed_rad_s >= motor.synchronous_speed_rad_s {
+            return Err(c.fail(
+                key("stall_speed_rad_s"),
+                format!(
+                    "must be below the synchronous speed ({} >= {})",
+                    motor.stall_speed_rad_s, motor.synchronous_speed_rad_s
+                ),
+            ));
+        }
+    }
+    for (i, drag) in machine.drags.iter().enumerate() {
+        let key = |k: &str| format!("drag[{i}].{k}");
+        c.name(key("name"), &drag.name, &mut drive_names)?;
+        if !rotor_exists(&drag.rotor) {
+            return Err(c.fail(
+                key("rotor"),
+                format!("refers to unknown rotor `{}`", drag.rotor),
+            ));
+        }
+        c.non_negative(key("viscous_n_m_s"), drag.viscous_n_m_s)?;
+        c.non_negative(key("quadratic_n_m_s2"), drag.quadratic_n_m_s2)?;
+    }
+    for (k, g) in machine.machine.gravity_m_per_s2.iter().enumerate() {
+        c.finite(format!("machine.gravity_m_per_s2[{k}]"), *g)?;
+    }
+    match &machine.machine.excitation_frequency {
+        Some(ExcitationFrequencyDescription::Fixed { omega_rad_s }) => c.positive(
+            "machine.excitation_frequency.omega_rad_s".into(),
+            *omega_rad_s,
+        )?,
+        Some(ExcitationFrequencyDescription::RotorSpeed { rotor, min_rad_s }) => {
+            if !rotor_exists(rotor) {
+                return Err(c.fail(
+                    "machine.excitation_frequency.rotor".into(),
+                    format!("refers to unknown rotor `{rotor}`"),
+                ));
+            }
+            c.positive("machine.excitation_frequency.min_rad_s".into(), *min_rad_s)?
+        }
+        None => {}
+    }
+    let end_exists = |name: &str| name == GROUND || machine.body_index(name).is_some();
     let mut spring_names = HashSet::new();
     for (i, spring) in machine.springs.iter().enumerate() {
         c.name(format!("spring[{i}].name"), &spring.name, &mut spring_names)?;
@@ -102,6 +268,20 @@ pub(crate) fn validate(machine: &MachineDescription, origin: &str) -> Result<(),
                     spring.to
                 ),
             ));
+        }
+        c.finite_pair(format!("spring[{i}].from_point_m"), spring.from_point_m)?;
+        c.finite_pair(format!("spring[{i}].to_point_m"), spring.to_point_m)?;
+        match spring.geometry {
+            Some(SpringGeometryDescription::FixedDirection {
+                direction_angle_rad,
+            }) => c.finite(
+                format!("spring[{i}].geometry.direction_angle_rad"),
+                direction_angle_rad,
+            )?,
+            Some(SpringGeometryDescription::PointToPoint { free_length_m }) => {
+                c.positive(format!("spring[{i}].geometry.free_length_m"), free_length_m)?
+            }
+            None => {}
         }
         c.non_negative(
             format!("spring[{i}].stiffness_n_per_m"),
@@ -128,7 +308,7 @@ pub(crate) fn validate(machine: &MachineDescription, origin: &str) -> Result<(),
             &exc.name,
             &mut excitation_names,
         )?;
-        if !body_names.contains(&exc.body) {
+        if machine.body_index(&exc.body).is_none() {
             return Err(c.fail(
                 format!("excitation[{i}].body"),
                 format!(

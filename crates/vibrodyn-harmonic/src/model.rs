@@ -77,6 +77,8 @@ impl LinearElement {
 pub struct LinearModel {
     /// One name per coordinate.
     pub coordinate_names: Vec<String>,
+    /// The SI unit of each coordinate (`m` or `rad`), for output headers.
+    pub coordinate_units: Vec<String>,
     /// Mass matrix in kg (symmetric, positive definite).
     pub mass: DMatrix<f64>,
     /// Spring–damper elements.
@@ -153,6 +155,7 @@ impl LinearModel {
             .collect();
         LinearModel {
             coordinate_names: machine.bodies.iter().map(|b| b.name.clone()).collect(),
+            coordinate_units: vec!["m".to_string(); n],
             mass,
             elements,
             extra_stiffness: DMatrix::zeros(n, n),

@@ -76,7 +76,7 @@ impl Model {
                 hint: "the stiffness matrix is singular: a coordinate without a restoring force (hold it, or add a spring)".into(),
             })?;
             for (c, &j) in free.iter().enumerate() {
-                q[j] -= step[c];
+                q[j] += step[c];
             }
         }
         Err(SimulationError::NoEquilibrium {

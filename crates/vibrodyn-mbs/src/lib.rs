@@ -19,11 +19,13 @@
 #![warn(missing_docs)]
 
 mod builder;
+mod description;
 mod dynamics;
 pub mod elements;
 mod energy;
 mod equilibrium;
 mod error;
+mod frequency_response;
 mod joint;
 mod kinematics;
 mod linearize;
@@ -32,11 +34,13 @@ mod state;
 mod time_function;
 
 pub use builder::{BodySpec, ModelBuilder, GROUND};
+pub use description::builder_from_description;
 pub use dynamics::{Dynamics, MachineSystem};
 pub use elements::{Eval, ForceElement};
 pub use energy::EnergyReport;
 pub use equilibrium::EquilibriumOptions;
 pub use error::{ModelError, SimulationError};
+pub use frequency_response::{linear_model, AnalysisError};
 pub use joint::{CoordinateKind, JointMotion, JointSpec, Ref};
 pub use kinematics::{BodyKinematics, Kinematics};
 pub use linearize::Linearization;

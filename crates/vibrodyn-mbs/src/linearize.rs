@@ -155,6 +155,13 @@ impl Model {
                     .iter()
                     .map(|&i| self.coordinates[i].name.clone())
                     .collect(),
+                coordinate_units: kept
+                    .iter()
+                    .map(|&i| match self.coordinates[i].kind {
+                        crate::CoordinateKind::Rotation => "rad".to_string(),
+                        _ => "m".to_string(),
+                    })
+                    .collect(),
                 mass,
                 elements,
                 extra_stiffness,

@@ -12,7 +12,7 @@ use vibrodyn_plot::{LinePlot, Series};
 /// Runs the command.
 pub fn run(args: &HarmonicArgs) -> Result<(), CliError> {
     let machine = MachineDescription::from_path(&args.model)?;
-    let model = LinearModel::from_description(&machine);
+    let model = vibrodyn_mbs::linear_model(&machine)?;
     let omegas = args.omega.points();
     let responses = HarmonicSolver::new(&model).sweep(&omegas)?;
     write_csv(&args.out, &model, &responses)?;
@@ -47,8 +47,8 @@ pub fn header(model: &LinearModel) -> Vec<String> {
     for (_, e) in model.grounded_elements() {
         h.push(format!("ground_force_{}_N", e.name));
     }
-    for name in &model.coordinate_names {
-        h.push(format!("{name}_amplitude_m"));
+    for (name, unit) in model.coordinate_names.iter().zip(&model.coordinate_units) {
+        h.push(format!("{name}_amplitude_{unit}"));
         h.push(format!("{name}_phase_rad"));
     }
     h

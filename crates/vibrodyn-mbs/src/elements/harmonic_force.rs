@@ -56,8 +56,7 @@ impl ForceElement for HarmonicForce {
     fn bind(&mut self, r: &Resolver) -> Result<(), ModelError> {
         self.frame = r.frame(&self.body, "harmonic force", &self.name)?;
         let n = (self.direction[0].powi(2) + self.direction[1].powi(2)).sqrt();
-        if !(n.is_finite() && n > 0.0 && self.omega_rad_s.is_finite() && self.omega_rad_s >= 0.0)
-        {
+        if !(n.is_finite() && n > 0.0 && self.omega_rad_s.is_finite() && self.omega_rad_s >= 0.0) {
             return Err(ModelError::Invalid {
                 key: format!("excitation[{}]", self.name),
                 rule: "direction must be non-zero and omega non-negative, both finite".into(),

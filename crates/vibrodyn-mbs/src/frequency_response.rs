@@ -1,0 +1,63 @@
+//! One description, both analyses: the linear frequency-response model of any machine
+//! description (lumped directly; multibody by static equilibrium and linearization).
+
+use crate::{EquilibriumOptions, Model, ModelError, SimulationError};
+use vibrodyn_description::{CoordinateSource, MachineDescription};
+use vibrodyn_harmonic::LinearModel;
+
+/// Why a description has no linear model.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum AnalysisError {
+    /// The description does not compile to a model.
+    #[error("the machine does not compile: {0}")]
+    Model(#[from] ModelError),
+    /// The static equilibrium was not found.
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
+    /// The machine cannot be linearized as described.
+    #[error("{key}: {rule}")]
+    Unsupported {
+        /// The key concerned.
+        key: String,
+        /// Why.
+        rule: String,
+    },
+}
+
+/// The linear model of `machine` for the frequency-response solver.
+///
+/// A lumped description maps directly ([`LinearModel::from_description`]). A multibody one is
+/// compiled, its static equilibrium found under gravity with the rotor angles held, and it is
+/// linearized about it with every rotor that owns its angle turning at the analysis frequency
+/// (geared rotors follow through their ratio); motors and drag do not enter.
+pub fn linear_model(machine: &MachineDescription) -> Result<LinearModel, AnalysisError> {
+    if !machine.is_multibody() {
+        return Ok(LinearModel::from_description(machine));
+    }
+    for (i, r) in machine.rotors.iter().enumerate() {
+        if matches!(r.coordinate, CoordinateSource::PrescribedRate { .. }) {
+            return Err(AnalysisError::Unsupported {
+                key: format!("rotor[{i}].coordinate"),
+                rule: format!(
+                    "rotor `{}` has a prescribed motion; give it its own coordinate to compute a \
+                     frequency response (the analysis turns it at each frequency)",
+                    r.name
+                ),
+            });
+        }
+    }
+    let model = Model::from_description(machine)?;
+    let drives: Vec<(usize, f64)> = machine
+        .rotors
+        .iter()
+        .filter(|r| r.coordinate == CoordinateSource::Own)
+        .filter_map(|r| model.coordinate_index(&format!("{}.phi", r.name)))
+        .map(|i| (i, 1.0))
+        .collect();
+    let options = EquilibriumOptions {
+        held: drives.iter().map(|d| d.0).collect(),
+        ..Default::default()
+    };
+    let q_eq = model.static_equilibrium(0.0, &vec![0.0; model.dof()], &options)?;
+    Ok(model.linearize(0.0, &q_eq, &drives).linear)
+}

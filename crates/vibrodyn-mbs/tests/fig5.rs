@@ -1,0 +1,355 @@
+//! The paper's machine of Fig. 5 without feed (`examples/fig5/feeder_no_feed.toml`), composed
+//! from generic parts: its assembled mass matrix against eq. (4) as corrected in
+//! `docs/multibody.md`, and its time-domain steady state against the frequency response of the
+//! same description.
+
+mod common;
+
+use common::Lcg;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+use std::ops::ControlFlow;
+use vibrodyn_description::{CoordinateSource, ExcitationFrequencyDescription, MachineDescription};
+use vibrodyn_harmonic::{peak_magnitude, HarmonicSolver};
+use vibrodyn_integrate::{integrate, Scheme, State};
+use vibrodyn_mbs::{Dynamics, EquilibriumOptions, MachineSystem, Model};
+
+fn description() -> MachineDescription {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/fig5/feeder_no_feed.toml"
+    );
+    MachineDescription::from_path(path).unwrap()
+}
+
+/// The paper's parameters, read back from the description (so the closed form below checks the
+/// assembly, not the transcription of numbers).
+struct Paper {
+    m_k: f64,
+    m_r: f64,
+    j_k: f64,
+    j_r: f64,
+    m: f64,
+    e: f64,
+    j0: f64,
+    beta: f64,
+    l: [f64; 2],
+    h: [f64; 2],
+}
+
+fn paper(d: &MachineDescription) -> Paper {
+    let body = |n: &str| d.bodies.iter().find(|b| b.name == n).unwrap();
+    let (frame, trough) = (body("frame"), body("trough"));
+    let (r1, r2) = (&d.rotors[0], &d.rotors[1]);
+    Paper {
+        m_k: frame.mass_kg,
+        m_r: trough.mass_kg,
+        j_k: frame.inertia_kg_m2,
+        j_r: trough.inertia_kg_m2,
+        m: r1.mass_kg,
+        e: r1.eccentricity_m,
+        j0: r1.polar_inertia_kg_m2,
+        beta: trough.joint.as_ref().unwrap().axis_angle_rad.unwrap(),
+        l: [-r1.at_m[0], -r2.at_m[0]],
+        h: [-r1.at_m[1], -r2.at_m[1]],
+    }
+}
+
+/// Eq. (4) derived by hand for coordinates `[x, y, alpha, phi, s]` (the paper's order), exact:
+/// unbalances at `e (cos th_i, sin th_i)` from their axes at `(-l_i, -h_i)` in the frame, with
+/// `th_1 = beta - pi/2 + phi`, `th_2 = beta + pi/2 - phi`; the trough at `s (cos beta, sin beta)`
+/// from the frame's centre (`a_r = h_r = 0`). With `alpha = s = 0` and without the terms in `e`
+/// of entries (1,3), (2,3), (3,3) this is the paper's eq. (4) with its misprints corrected.
+fn eq4(p: &Paper, q: [f64; 5]) -> [[f64; 5]; 5] {
+    let [_, _, alpha, phi, s] = q;
+    let (ca, sa) = (alpha.cos(), alpha.sin());
+    let th = [p.beta - PI / 2.0 + phi, p.beta + PI / 2.0 - phi];
+    // Body-frame positions of the unbalances and of the trough.
+    let rotor = |i: usize| [-p.l[i] + p.e * th[i].cos(), -p.h[i] + p.e * th[i].sin()];
+    let trough = [s * p.beta.cos(), s * p.beta.sin()];
+    let pts = [(p.m, rotor(0)), (p.m, rotor(1)), (p.m_r, trough)];
+    let total = p.m_k + p.m_r + 2.0 * p.m;
+    let m13: f64 = pts.iter().map(|(m, r)| m * (-r[1] * ca - r[0] * sa)).sum();
+    let m23: f64 = pts.iter().map(|(m, r)| m * (r[0] * ca - r[1] * sa)).sum();
+    let m33 = pts
+        .iter()
+        .map(|(m, r)| m * (r[0] * r[0] + r[1] * r[1]))
+        .sum::<f64>()
+        + p.j_k
+        + p.j_r
+        + 2.0 * p.j0;
+    let (b, me) = (p.beta, p.m * p.e);
+    let m14 = 2.0 * me * phi.cos() * (b + alpha).cos();
+    let m24 = 2.0 * me * phi.cos() * (b + alpha).sin();
+    let m34 = me
+        * (p.h[0] * (b + phi).cos() - p.l[0] * (b + phi).sin() + p.h[1] * (b - phi).cos()
+            - p.l[1] * (b - phi).sin());
+    let m44 = 2.0 * p.m * p.e * p.e + 2.0 * p.j0;
+    let m15 = p.m_r * (b + alpha).cos();
+    let m25 = p.m_r * (b + alpha).sin();
+    let m35 = 0.0; // M_r (a_r sin(beta) - h_r cos(beta)) with a_r = h_r = 0
+    [
+        [total, 0.0, m13, m14, m15],
+        [0.0, total, m23, m24, m25],
+        [m13, m23, m33, m34, m35],
+        [m14, m24, m34, m44, 0.0],
+        [m15, m25, m35, 0.0, p.m_r],
+    ]
+}
+
+#[test]
+fn mass_matrix_equals_corrected_eq4_for_random_coordinates() {
+    let d = description();
+    let p = paper(&d);
+    let model = Model::from_description(&d).unwrap();
+    let names = [
+        "frame.x",
+        "frame.y",
+        "frame.theta",
+        "vibrator_1.phi",
+        "trough.s",
+    ];
+    let index: Vec<usize> = names
+        .iter()
+        .map(|n| {
+            model
+                .coordinate_index(n)
+                .unwrap_or_else(|| panic!("no coordinate {n}"))
+        })
+        .collect();
+    assert_eq!(model.dof(), 5);
+    let mut dynamics = Dynamics::new(&model);
+    let mut rng = Lcg(42);
+    for _ in 0..200 {
+        let q_paper = [
+            0.1 * rng.next(),
+            0.1 * rng.next(),
+            0.5 * rng.next(),
+            10.0 * rng.next(),
+            0.05 * rng.next(),
+        ];
+        let mut q = vec![0.0; 5];
+        for (k, &i) in index.iter().enumerate() {
+            q[i] = q_paper[k];
+        }
+        let v = rng.vec(5, 1.0);
+        let m = dynamics.mass_matrix(&model, 0.0, &q, &v);
+        let expected = eq4(&p, q_paper);
+        let scale = m.amax();
+        for r in 0..5 {
+            for c in 0..5 {
+                let got = m[(index[r], index[c])];
+                let err = (got - expected[r][c]).abs() / scale;
+                assert!(
+                    err < 1e-12,
+                    "M[{}][{}] at q = {q_paper:?}: assembled {got}, eq. (4) {}",
+                    r + 1,
+                    c + 1,
+                    expected[r][c]
+                );
+            }
+        }
+    }
+}
+
+/// The description with the vibrators' angle prescribed at `omega` (no motors) and the damping
+/// frequency fixed at `omega`; `own = true` keeps `phi` a coordinate instead (for linearizing).
+fn driven(omega: f64, own: bool) -> Model {
+    let mut d = description();
+    d.motors.clear();
+    d.machine.excitation_frequency =
+        Some(ExcitationFrequencyDescription::Fixed { omega_rad_s: omega });
+    if !own {
+        d.rotors[0].coordinate = CoordinateSource::PrescribedRate {
+            initial: 0.0,
+            rate: omega,
+        };
+        d.rotors[1].coordinate = CoordinateSource::PrescribedRate {
+            initial: 0.0,
+            rate: -omega,
+        };
+    }
+    Model::from_description(&d).unwrap()
+}
+
+/// Fourier coefficient `(2/T) int x e^{-i w t} dt` of samples over whole periods (trapezoid rule
+/// on a periodic record = exact for the harmonic, rejects the mean).
+fn phasor(samples: &[f64], dt: f64, omega: f64, t0: f64) -> Complex64 {
+    let n = samples.len() - 1;
+    let span = n as f64 * dt;
+    let mut acc = Complex64::new(0.0, 0.0);
+    for (k, x) in samples.iter().enumerate() {
+        let w = if k == 0 || k == n { 0.5 } else { 1.0 };
+        acc += w * x * Complex64::from_polar(1.0, -omega * (t0 + k as f64 * dt));
+    }
+    acc * (2.0 * dt / span)
+}
+
+struct Comparison {
+    omega: f64,
+    linear: Vec<f64>,
+    time: Vec<f64>,
+}
+
+/// Time-domain steady state vs frequency response at `omega`: amplitudes of frame x, y, alpha,
+/// trough s and the peak foundation force.
+fn compare(omega: f64) -> Comparison {
+    // Frequency response of the linearized description.
+    let free = driven(omega, true);
+    let iphi = free.coordinate_index("vibrator_1.phi").unwrap();
+    let options = EquilibriumOptions {
+        held: vec![iphi],
+        ..Default::default()
+    };
+    let q_eq = free
+        .static_equilibrium(0.0, &vec![0.0; free.dof()], &options)
+        .unwrap();
+    let lin = free.linearize(0.0, &q_eq, &[(iphi, 1.0)]);
+    let resp = HarmonicSolver::new(&lin.linear).solve(omega).unwrap();
+    let names = ["frame.x", "frame.y", "frame.theta", "trough.s"];
+    let mut linear: Vec<f64> = names
+        .iter()
+        .map(|n| {
+            let k = lin
+                .kept
+                .iter()
+                .position(|&i| i == free.coordinate_index(n).unwrap())
+                .unwrap();
+            resp.displacement[k].norm()
+        })
+        .collect();
+    linear.push(peak_magnitude(resp.foundation_force_n));
+
+    // Time domain: the same description with the rotor angle prescribed, started on the linear
+    // steady state (the bounce mode has a damping ratio ~0.002 and would take minutes to decay).
+    let model = driven(omega, false);
+    assert_eq!(model.dof(), 4);
+    let mut q0 = vec![0.0; 4];
+    let mut v0 = vec![0.0; 4];
+    for (k, &i) in lin.kept.iter().enumerate() {
+        let name = &free.coordinates()[i].name;
+        let j = model.coordinate_index(name).unwrap();
+        let x = resp.displacement[k];
+        q0[j] = q_eq[i] + x.re;
+        v0[j] = (Complex64::i() * omega * x).re;
+    }
+    let period = 2.0 * PI / omega;
+    let steps_per_period = 200;
+    let dt = period / steps_per_period as f64;
+    let (skip, keep) = (20, 40);
+    let t_end = (skip + keep) as f64 * period;
+    let scheme: Scheme = format!("rk4:step_s={dt:e}").parse().unwrap();
+    let mut system = MachineSystem::new(&model);
+    let mut dynamics = Dynamics::new(&model);
+    let idx: Vec<usize> = names
+        .iter()
+        .map(|n| model.coordinate_index(n).unwrap())
+        .collect();
+    let mut series: Vec<Vec<f64>> = vec![Vec::new(); 6];
+    let t0 = skip as f64 * period;
+    let mut state = State::new(q0, v0);
+    integrate(
+        &mut system,
+        &scheme,
+        0.0,
+        t_end,
+        &mut state,
+        &mut |t: f64, q: &[f64], v: &[f64]| {
+            if t >= t0 - 0.25 * dt {
+                for (k, &i) in idx.iter().enumerate() {
+                    series[k].push(q[i]);
+                }
+                let f = dynamics.ground_force(&model, t, q, v);
+                series[4].push(f[0]);
+                series[5].push(f[1]);
+            }
+            ControlFlow::Continue(())
+        },
+    )
+    .unwrap();
+    assert!(system.last_error.is_none());
+    let ph: Vec<Complex64> = series.iter().map(|s| phasor(s, dt, omega, t0)).collect();
+    let mut time: Vec<f64> = ph[..4].iter().map(|c| c.norm()).collect();
+    time.push(peak_magnitude([ph[4], ph[5]]));
+    Comparison {
+        omega,
+        linear,
+        time,
+    }
+}
+
+#[test]
+fn time_domain_steady_state_equals_frequency_response_80_to_140() {
+    let labels = [
+        "frame x",
+        "frame y",
+        "frame alpha",
+        "trough s",
+        "foundation force",
+    ];
+    let mut worst = (0.0, String::new());
+    for k in 0..=12 {
+        let c = compare(80.0 + 5.0 * k as f64);
+        for (j, label) in labels.iter().enumerate() {
+            let rel = (c.time[j] - c.linear[j]).abs() / c.linear[j];
+            println!(
+                "w = {:6.2} rad/s  {label:16}  linear {:.6e}  time {:.6e}  rel {:.2e}",
+                c.omega, c.linear[j], c.time[j], rel
+            );
+            if rel > worst.0 {
+                worst = (rel, format!("{label} at {} rad/s", c.omega));
+            }
+        }
+    }
+    println!("worst relative difference {:.3e} ({})", worst.0, worst.1);
+    assert!(
+        worst.0 < 5e-3,
+        "worst relative difference {:.3e} ({})",
+        worst.0,
+        worst.1
+    );
+}
+
+/// Under gravity the frame sinks by the machine's weight over the vertical stiffness (the
+/// vertical springs at +-l give `k_y y` whatever the pitch), does not move sideways (the leaf
+/// springs are internal), and the trough sags along its guide by its weight component over `k_s`.
+#[test]
+fn static_equilibrium_matches_the_weight_over_the_stiffness() {
+    let d = description();
+    let model = driven(106.0, true);
+    let iphi = model.coordinate_index("vibrator_1.phi").unwrap();
+    let options = EquilibriumOptions {
+        held: vec![iphi],
+        ..Default::default()
+    };
+    let q = model
+        .static_equilibrium(0.0, &[0.0; 5], &options)
+        .unwrap();
+    let g = 9.81;
+    let weight: f64 = d.bodies.iter().map(|b| b.mass_kg).sum::<f64>()
+        + d.rotors.iter().map(|r| r.mass_kg).sum::<f64>();
+    let k_y: f64 = d
+        .springs
+        .iter()
+        .filter(|s| s.name.starts_with("coil_l") || s.name.starts_with("coil_r"))
+        .map(|s| s.stiffness_n_per_m)
+        .sum();
+    let y = q[model.coordinate_index("frame.y").unwrap()];
+    let y_expected = -weight * g / k_y;
+    assert!(
+        ((y - y_expected) / y_expected).abs() < 1e-9,
+        "frame y {y} vs {y_expected}"
+    );
+    let x = q[model.coordinate_index("frame.x").unwrap()];
+    assert!(x.abs() < 1e-9 * y.abs(), "frame x {x}");
+    let p = paper(&d);
+    let s = q[model.coordinate_index("trough.s").unwrap()];
+    let alpha = q[model.coordinate_index("frame.theta").unwrap()];
+    let s_expected = -p.m_r * g * p.beta.sin() / 42_171_481.0;
+    // The pitch (from the vibrators' weight off the centre) tilts the guide by alpha.
+    assert!(alpha.abs() < 1e-3, "pitch {alpha}");
+    assert!(
+        ((s - s_expected) / s_expected).abs() < 10.0 * alpha.abs() + 1e-9,
+        "trough s {s} vs {s_expected}"
+    );
+}
