@@ -9,6 +9,7 @@
 //! same run, never typed in.
 
 mod fig4;
+mod fig5;
 mod report;
 
 use std::path::PathBuf;
@@ -22,9 +23,9 @@ fn main() -> ExitCode {
     let wanted = |name: &str| studies.is_empty() || studies.iter().any(|s| s == name || s == "all");
     if let Some(bad) = studies
         .iter()
-        .find(|s| !["all", "fig4"].contains(&s.as_str()))
+        .find(|s| !["all", "fig4", "fig5"].contains(&s.as_str()))
     {
-        eprintln!("error: unknown study `{bad}` (known: fig4, all)");
+        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, all)");
         return ExitCode::from(2);
     }
     if let Err(e) = std::fs::create_dir_all(&out) {
@@ -36,6 +37,15 @@ fn main() -> ExitCode {
             Ok(summary) => println!("{summary}"),
             Err(e) => {
                 eprintln!("error: fig4 study failed: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    if wanted("fig5") {
+        match fig5::run(&examples.join("fig5"), &out) {
+            Ok(summary) => println!("{summary}"),
+            Err(e) => {
+                eprintln!("error: fig5 study failed: {e}");
                 return ExitCode::FAILURE;
             }
         }

@@ -37,8 +37,9 @@ pub struct SpringDescription {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum SpringGeometryDescription {
-    /// Along a fixed world direction, given as an angle from the x axis (rad); unstressed in the
-    /// reference configuration.
+    /// Along a fixed world direction, given as an angle from the x axis (rad); the elongation is
+    /// the component of `r_from - r_to` along it, so the spring is unstressed in the reference
+    /// configuration when both points coincide there (as in the examples).
     FixedDirection {
         /// Direction angle, rad (0 = x, pi/2 = y).
         direction_angle_rad: f64,

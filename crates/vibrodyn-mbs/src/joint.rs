@@ -98,6 +98,17 @@ impl JointSpec {
         Self::new(parent, JointMotion::Revolute { angle: Ref::own() })
     }
 
+    /// Revolute joint with its own angle coordinate scaled by `ratio` (`-1`: the coordinate is
+    /// positive clockwise, e.g. for the second rotor of a counter-rotating pair with its own motor).
+    pub fn revolute_with_ratio(parent: &str, ratio: f64) -> Self {
+        Self::new(
+            parent,
+            JointMotion::Revolute {
+                angle: Ref::Own { ratio },
+            },
+        )
+    }
+
     /// Revolute joint whose angle is `ratio` times another joint's coordinate.
     pub fn revolute_shared(parent: &str, coordinate: &str, ratio: f64) -> Self {
         Self::new(

@@ -1,18 +1,14 @@
 //! The paper's machine of Fig. 5 without feed (`examples/fig5/feeder_no_feed.toml`), composed
 //! from generic parts: its assembled mass matrix against eq. (4) as corrected in
-//! `docs/multibody.md`, and its time-domain steady state against the frequency response of the
-//! same description.
+//! `docs/multibody.md`, its generalized force against eq. (6), its static equilibrium. (The
+//! time-domain vs frequency-response check is in `vibrodyn-analysis`.)
 
 mod common;
 
 use common::Lcg;
-use num_complex::Complex64;
 use std::f64::consts::PI;
-use std::ops::ControlFlow;
-use vibrodyn_description::{CoordinateSource, ExcitationFrequencyDescription, MachineDescription};
-use vibrodyn_harmonic::{peak_magnitude, HarmonicSolver};
-use vibrodyn_integrate::{integrate, Scheme, State};
-use vibrodyn_mbs::{Dynamics, EquilibriumOptions, MachineSystem, Model};
+use vibrodyn_description::{ExcitationFrequencyDescription, MachineDescription};
+use vibrodyn_mbs::{Dynamics, EquilibriumOptions, Model};
 
 fn description() -> MachineDescription {
     let path = concat!(
@@ -152,162 +148,13 @@ fn mass_matrix_equals_corrected_eq4_for_random_coordinates() {
     }
 }
 
-/// The description with the vibrators' angle prescribed at `omega` (no motors) and the damping
-/// frequency fixed at `omega`; `own = true` keeps `phi` a coordinate instead (for linearizing).
-fn driven(omega: f64, own: bool) -> Model {
+/// The description without motors, the damping frequency fixed at `omega`, `phi` a coordinate.
+fn driven(omega: f64) -> Model {
     let mut d = description();
     d.motors.clear();
     d.machine.excitation_frequency =
         Some(ExcitationFrequencyDescription::Fixed { omega_rad_s: omega });
-    if !own {
-        d.rotors[0].coordinate = CoordinateSource::PrescribedRate {
-            initial: 0.0,
-            rate: omega,
-        };
-        d.rotors[1].coordinate = CoordinateSource::PrescribedRate {
-            initial: 0.0,
-            rate: -omega,
-        };
-    }
     Model::from_description(&d).unwrap()
-}
-
-/// Fourier coefficient `(2/T) int x e^{-i w t} dt` of samples over whole periods (trapezoid rule
-/// on a periodic record = exact for the harmonic, rejects the mean).
-fn phasor(samples: &[f64], dt: f64, omega: f64, t0: f64) -> Complex64 {
-    let n = samples.len() - 1;
-    let span = n as f64 * dt;
-    let mut acc = Complex64::new(0.0, 0.0);
-    for (k, x) in samples.iter().enumerate() {
-        let w = if k == 0 || k == n { 0.5 } else { 1.0 };
-        acc += w * x * Complex64::from_polar(1.0, -omega * (t0 + k as f64 * dt));
-    }
-    acc * (2.0 * dt / span)
-}
-
-struct Comparison {
-    omega: f64,
-    linear: Vec<f64>,
-    time: Vec<f64>,
-}
-
-/// Time-domain steady state vs frequency response at `omega`: amplitudes of frame x, y, alpha,
-/// trough s and the peak foundation force.
-fn compare(omega: f64) -> Comparison {
-    // Frequency response of the linearized description.
-    let free = driven(omega, true);
-    let iphi = free.coordinate_index("vibrator_1.phi").unwrap();
-    let options = EquilibriumOptions {
-        held: vec![iphi],
-        ..Default::default()
-    };
-    let q_eq = free
-        .static_equilibrium(0.0, &vec![0.0; free.dof()], &options)
-        .unwrap();
-    let lin = free.linearize(0.0, &q_eq, &[(iphi, 1.0)]);
-    let resp = HarmonicSolver::new(&lin.linear).solve(omega).unwrap();
-    let names = ["frame.x", "frame.y", "frame.theta", "trough.s"];
-    let mut linear: Vec<f64> = names
-        .iter()
-        .map(|n| {
-            let k = lin
-                .kept
-                .iter()
-                .position(|&i| i == free.coordinate_index(n).unwrap())
-                .unwrap();
-            resp.displacement[k].norm()
-        })
-        .collect();
-    linear.push(peak_magnitude(resp.foundation_force_n));
-
-    // Time domain: the same description with the rotor angle prescribed, started on the linear
-    // steady state (the bounce mode has a damping ratio ~0.002 and would take minutes to decay).
-    let model = driven(omega, false);
-    assert_eq!(model.dof(), 4);
-    let mut q0 = vec![0.0; 4];
-    let mut v0 = vec![0.0; 4];
-    for (k, &i) in lin.kept.iter().enumerate() {
-        let name = &free.coordinates()[i].name;
-        let j = model.coordinate_index(name).unwrap();
-        let x = resp.displacement[k];
-        q0[j] = q_eq[i] + x.re;
-        v0[j] = (Complex64::i() * omega * x).re;
-    }
-    let period = 2.0 * PI / omega;
-    let steps_per_period = 200;
-    let dt = period / steps_per_period as f64;
-    let (skip, keep) = (20, 40);
-    let t_end = (skip + keep) as f64 * period;
-    let scheme: Scheme = format!("rk4:step_s={dt:e}").parse().unwrap();
-    let mut system = MachineSystem::new(&model);
-    let mut dynamics = Dynamics::new(&model);
-    let idx: Vec<usize> = names
-        .iter()
-        .map(|n| model.coordinate_index(n).unwrap())
-        .collect();
-    let mut series: Vec<Vec<f64>> = vec![Vec::new(); 6];
-    let t0 = skip as f64 * period;
-    let mut state = State::new(q0, v0);
-    integrate(
-        &mut system,
-        &scheme,
-        0.0,
-        t_end,
-        &mut state,
-        &mut |t: f64, q: &[f64], v: &[f64]| {
-            if t >= t0 - 0.25 * dt {
-                for (k, &i) in idx.iter().enumerate() {
-                    series[k].push(q[i]);
-                }
-                let f = dynamics.ground_force(&model, t, q, v);
-                series[4].push(f[0]);
-                series[5].push(f[1]);
-            }
-            ControlFlow::Continue(())
-        },
-    )
-    .unwrap();
-    assert!(system.last_error.is_none());
-    let ph: Vec<Complex64> = series.iter().map(|s| phasor(s, dt, omega, t0)).collect();
-    let mut time: Vec<f64> = ph[..4].iter().map(|c| c.norm()).collect();
-    time.push(peak_magnitude([ph[4], ph[5]]));
-    Comparison {
-        omega,
-        linear,
-        time,
-    }
-}
-
-#[test]
-fn time_domain_steady_state_equals_frequency_response_80_to_140() {
-    let labels = [
-        "frame x",
-        "frame y",
-        "frame alpha",
-        "trough s",
-        "foundation force",
-    ];
-    let mut worst = (0.0, String::new());
-    for k in 0..=12 {
-        let c = compare(80.0 + 5.0 * k as f64);
-        for (j, label) in labels.iter().enumerate() {
-            let rel = (c.time[j] - c.linear[j]).abs() / c.linear[j];
-            println!(
-                "w = {:6.2} rad/s  {label:16}  linear {:.6e}  time {:.6e}  rel {:.2e}",
-                c.omega, c.linear[j], c.time[j], rel
-            );
-            if rel > worst.0 {
-                worst = (rel, format!("{label} at {} rad/s", c.omega));
-            }
-        }
-    }
-    println!("worst relative difference {:.3e} ({})", worst.0, worst.1);
-    assert!(
-        worst.0 < 5e-3,
-        "worst relative difference {:.3e} ({})",
-        worst.0,
-        worst.1
-    );
 }
 
 /// Under gravity the frame sinks by the machine's weight over the vertical stiffness (the
@@ -316,15 +163,13 @@ fn time_domain_steady_state_equals_frequency_response_80_to_140() {
 #[test]
 fn static_equilibrium_matches_the_weight_over_the_stiffness() {
     let d = description();
-    let model = driven(106.0, true);
+    let model = driven(106.0);
     let iphi = model.coordinate_index("vibrator_1.phi").unwrap();
     let options = EquilibriumOptions {
         held: vec![iphi],
         ..Default::default()
     };
-    let q = model
-        .static_equilibrium(0.0, &[0.0; 5], &options)
-        .unwrap();
+    let q = model.static_equilibrium(0.0, &[0.0; 5], &options).unwrap();
     let g = 9.81;
     let weight: f64 = d.bodies.iter().map(|b| b.mass_kg).sum::<f64>()
         + d.rotors.iter().map(|r| r.mass_kg).sum::<f64>();
@@ -352,4 +197,52 @@ fn static_equilibrium_matches_the_weight_over_the_stiffness() {
         ((s - s_expected) / s_expected).abs() < 10.0 * alpha.abs() + 1e-9,
         "trough s {s} vs {s_expected}"
     );
+}
+
+/// Eq. (6) as derived in docs/multibody.md: at `x = y = alpha = s = 0` with only the vibrators
+/// turning, the generalized force of the bodies (no springs) is the centrifugal force of the two
+/// unbalances, `2 m e phi'^2 sin(phi) (cos(beta), sin(beta))`, plus gravity on `y`, and the
+/// vibrators' gravity torque `-2 m g e sin(beta) cos(phi)` on `phi`.
+#[test]
+fn generalized_force_has_the_centrifugal_and_gravity_terms_of_eq6() {
+    let d = description();
+    let p = paper(&d);
+    let model = Model::from_description(&d).unwrap();
+    let iphi = model.coordinate_index("vibrator_1.phi").unwrap();
+    let (ix, iy) = (
+        model.coordinate_index("frame.x").unwrap(),
+        model.coordinate_index("frame.y").unwrap(),
+    );
+    let mut dynamics = Dynamics::new(&model);
+    let g = 9.81;
+    let total = p.m_k + p.m_r + 2.0 * p.m;
+    let mut rng = Lcg(7);
+    for _ in 0..50 {
+        let (phi, w) = (10.0 * rng.next(), 120.0 * rng.next());
+        let mut q = vec![0.0; 5];
+        let mut v = vec![0.0; 5];
+        q[iphi] = phi;
+        v[iphi] = w;
+        let mut f = vec![0.0; 5];
+        dynamics.body_force(&model, 0.0, &q, &v, &mut f);
+        let c = 2.0 * p.m * p.e * w * w * phi.sin();
+        let scale = c.abs().max(total * g);
+        assert!(
+            (f[ix] - c * p.beta.cos()).abs() < 1e-12 * scale,
+            "Q_x {} vs {}",
+            f[ix],
+            c * p.beta.cos()
+        );
+        assert!(
+            (f[iy] - (c * p.beta.sin() - total * g)).abs() < 1e-12 * scale,
+            "Q_y {}",
+            f[iy]
+        );
+        let torque = -2.0 * p.m * g * p.e * p.beta.sin() * phi.cos();
+        assert!(
+            (f[iphi] - torque).abs() < 1e-12 * scale,
+            "Q_phi {} vs {torque}",
+            f[iphi]
+        );
+    }
 }

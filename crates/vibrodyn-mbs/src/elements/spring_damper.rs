@@ -56,8 +56,9 @@ pub struct SpringDamper {
 }
 
 impl SpringDamper {
-    /// A spring between `a` and `b` of stiffness `k` (N/m), undamped, unstressed at the reference
-    /// configuration for a fixed direction.
+    /// A spring between `a` and `b` of stiffness `k` (N/m), undamped. For a fixed direction it is
+    /// unstressed when `d . (r_a - r_b)` equals the offset (0 by default): attach both ends at the
+    /// same point of the reference configuration for a spring unstressed there.
     pub fn new(
         name: &str,
         a: Attachment,
@@ -83,8 +84,9 @@ impl SpringDamper {
         self
     }
 
-    /// For a fixed direction: the elongation at which the spring is unstressed, measured from the
-    /// reference configuration (m); a negative value pre-compresses it.
+    /// For a fixed direction: the value of `d . (r_a - r_b)` (m) at which the spring is
+    /// unstressed; with both ends at one point of the reference configuration, a negative value
+    /// pre-compresses it there.
     pub fn offset(mut self, offset_m: f64) -> Self {
         self.offset_m = offset_m;
         self

@@ -1,0 +1,10 @@
+//! Analyses of vibrodyn machines built on the multibody core and the integrators: the first
+//! harmonic of a sampled signal, and the steady state of a machine whose rotors are driven at a
+//! prescribed speed, compared with the frequency response of the same description.
+#![warn(missing_docs)]
+
+mod driven;
+mod fourier;
+
+pub use driven::{driven_steady_state, DrivenError, DrivenOptions, DrivenResponse};
+pub use fourier::first_harmonic;
