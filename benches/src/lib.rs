@@ -7,6 +7,10 @@
 //!   [`vibrodyn_integrate::SecondOrderSystem`], and one integration run per scheme;
 //! - [`harmonic`]: the Frahm conveyor of `examples/fig4`, the 1901-point sweep and random
 //!   n-DOF chains for the frequency-response solver;
+//! - [`work_precision`]: the work-precision studies (two-mass machine, bouncing mass on a stiff
+//!   Hertz contact) on the generic harness of [`vibrodyn_integrate::work_precision`];
+//! - [`energy`]: long-run energy behaviour on a Kepler orbit (the energy figure);
+//! - [`ratios`]: the ratio table of `vibrodyn-bench`;
 //! - [`timing`]: the repeat-and-take-the-median timer of `vibrodyn-bench`;
 //! - [`cli`]: the argument parser of `vibrodyn-bench`.
 //!
@@ -14,6 +18,9 @@
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod energy;
 pub mod harmonic;
+pub mod ratios;
 pub mod timing;
 pub mod two_mass;
+pub mod work_precision;

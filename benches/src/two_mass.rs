@@ -6,6 +6,7 @@
 //! `c = psi k / (2 pi w)` at the working frequency `w = 106.76 rad/s`, and the vibrators push the
 //! frame with `90 kN cos(w t)`.
 
+use num_complex::Complex64;
 use std::f64::consts::PI;
 use vibrodyn_integrate::{Integrator, NoObserver, Scheme, SecondOrderSystem, State, Stats};
 
@@ -73,6 +74,44 @@ impl TwoMassMachine {
     }
 }
 
+impl TwoMassMachine {
+    /// Undamped natural frequencies `(low, high)`, rad/s (eigenvalues of `M^-1 K`).
+    pub fn natural_frequencies_rad_s(&self) -> (f64, f64) {
+        let (a, b) = (self.k1_n_per_m / self.m1_kg, -self.k1_n_per_m / self.m1_kg);
+        let (c, d) = (
+            -self.k1_n_per_m / self.m2_kg,
+            (self.k1_n_per_m + self.k2_n_per_m) / self.m2_kg,
+        );
+        let tr = a + d;
+        let det = a * d - b * c;
+        let disc = (0.25 * tr * tr - det).max(0.0).sqrt();
+        ((0.5 * tr - disc).sqrt(), (0.5 * tr + disc).sqrt())
+    }
+
+    /// The periodic steady state `q(t) = Re(X e^{i w t})`: the complex amplitudes
+    /// `X = (K - w^2 M + i w C)^-1 F` of `[trough, frame]`, m.
+    pub fn steady_state_amplitudes(&self) -> [Complex64; 2] {
+        let w = self.omega_rad_s;
+        let i = Complex64::i();
+        let (k1, k2) = (self.k1_n_per_m, self.k2_n_per_m);
+        let (c1, c2) = (self.c1_n_s_per_m, self.c2_n_s_per_m);
+        let z11 = Complex64::new(k1 - w * w * self.m1_kg, 0.0) + i * w * c1;
+        let z12 = -(Complex64::new(k1, 0.0) + i * w * c1);
+        let z22 = Complex64::new(k1 + k2 - w * w * self.m2_kg, 0.0) + i * w * (c1 + c2);
+        let det = z11 * z22 - z12 * z12;
+        let f = Complex64::new(self.force_n, 0.0);
+        // Force on the frame only: X = Z^-1 [0, F].
+        [-z12 * f / det, z11 * f / det]
+    }
+
+    /// The steady state at `t = 0`: positions `Re X` and velocities `Re(i w X)`.
+    pub fn steady_state_at_zero(&self) -> State {
+        let x = self.steady_state_amplitudes();
+        let w = self.omega_rad_s;
+        State::new(vec![x[0].re, x[1].re], vec![-w * x[0].im, -w * x[1].im])
+    }
+}
+
 impl SecondOrderSystem for TwoMassMachine {
     fn dof(&self) -> usize {
         2
@@ -88,6 +127,10 @@ impl SecondOrderSystem for TwoMassMachine {
 
     fn coordinate_name(&self, i: usize) -> Option<String> {
         ["trough_x", "frame_x"].get(i).map(|s| s.to_string())
+    }
+
+    fn fastest_period(&self) -> Option<f64> {
+        Some(2.0 * PI / self.natural_frequencies_rad_s().1)
     }
 }
 
@@ -196,6 +239,33 @@ mod tests {
             let stats = w.run().unwrap();
             assert_eq!(stats.steps, STEPS, "{text}");
             assert!(stats.rhs_evals >= STEPS, "{text}");
+        }
+    }
+
+    #[test]
+    fn the_steady_state_satisfies_the_equations_of_motion() {
+        let mut m = TwoMassMachine::frahm_conveyor();
+        let x = m.steady_state_amplitudes();
+        let w = m.omega_rad_s;
+        let (lo, hi) = m.natural_frequencies_rad_s();
+        assert!(lo < w && w < hi, "{lo} {w} {hi}");
+        // Residual of the ODE on the harmonic solution at a few times.
+        for t in [0.0, 0.013, 0.1] {
+            let e = Complex64::new(0.0, w * t).exp();
+            let q: Vec<f64> = x.iter().map(|xi| (xi * e).re).collect();
+            let v: Vec<f64> = x
+                .iter()
+                .map(|xi| (Complex64::i() * w * xi * e).re)
+                .collect();
+            let acc: Vec<f64> = x.iter().map(|xi| (-w * w * xi * e).re).collect();
+            let mut a = [0.0; 2];
+            m.acceleration(t, &q, &v, &mut a);
+            for k in 0..2 {
+                assert!(
+                    (a[k] - acc[k]).abs() < 1e-9 * acc[k].abs().max(1e-3),
+                    "{a:?} {acc:?}"
+                );
+            }
         }
     }
 

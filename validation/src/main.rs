@@ -11,6 +11,7 @@
 mod fig4;
 mod fig5;
 mod report;
+mod work_precision;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -23,9 +24,9 @@ fn main() -> ExitCode {
     let wanted = |name: &str| studies.is_empty() || studies.iter().any(|s| s == name || s == "all");
     if let Some(bad) = studies
         .iter()
-        .find(|s| !["all", "fig4", "fig5"].contains(&s.as_str()))
+        .find(|s| !["all", "fig4", "fig5", "work_precision"].contains(&s.as_str()))
     {
-        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, all)");
+        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, work_precision, all)");
         return ExitCode::from(2);
     }
     if let Err(e) = std::fs::create_dir_all(&out) {
@@ -46,6 +47,21 @@ fn main() -> ExitCode {
             Ok(summary) => println!("{summary}"),
             Err(e) => {
                 eprintln!("error: fig5 study failed: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    if wanted("work_precision") {
+        match work_precision::run(&out) {
+            Ok(md) => {
+                if let Err(e) = std::fs::write(out.join("work_precision.md"), md) {
+                    eprintln!("error: cannot write work_precision.md: {e}");
+                    return ExitCode::FAILURE;
+                }
+                println!("work_precision: written");
+            }
+            Err(e) => {
+                eprintln!("error: work_precision study failed: {e}");
                 return ExitCode::FAILURE;
             }
         }

@@ -8,13 +8,14 @@
 //! first harmonic of every coordinate and of the foundation force is measured over whole periods.
 //! The Fourier projection measures the forced response at `w` whatever free vibration remains.
 
+use crate::linear_start;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 use std::ops::ControlFlow;
 use vibrodyn_description::{CoordinateSource, ExcitationFrequencyDescription, MachineDescription};
-use vibrodyn_harmonic::{peak_magnitude, HarmonicSolver};
+use vibrodyn_harmonic::peak_magnitude;
 use vibrodyn_integrate::{integrate, Scheme, State};
-use vibrodyn_mbs::{Dynamics, EquilibriumOptions, MachineSystem, Model};
+use vibrodyn_mbs::{Dynamics, MachineSystem, Model};
 
 /// How long and how finely to integrate.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -96,28 +97,20 @@ pub fn driven_steady_state(
     options: &DrivenOptions,
 ) -> Result<DrivenResponse, DrivenError> {
     let omega = omega_rad_s;
-    // Frequency response about the static equilibrium, the rotors turning.
-    let free_desc = with_fixed_frequency(machine, omega);
-    let free = Model::from_description(&free_desc).map_err(vibrodyn_mbs::AnalysisError::from)?;
-    let drives: Vec<(usize, f64)> = free_desc
-        .rotors
+    let start = linear_start(machine, omega)?;
+    let coordinates: Vec<String> = start
+        .kept
         .iter()
-        .filter(|r| r.coordinate == CoordinateSource::Own)
-        .filter_map(|r| free.coordinate_index(&format!("{}.phi", r.name)))
-        .map(|i| (i, 1.0))
+        .map(|&i| start.model.coordinates()[i].name.clone())
         .collect();
-    let held = EquilibriumOptions {
-        held: drives.iter().map(|d| d.0).collect(),
-        ..Default::default()
-    };
-    let q_eq = free
-        .static_equilibrium(0.0, &vec![0.0; free.dof()], &held)
-        .map_err(vibrodyn_mbs::AnalysisError::from)?;
-    let lin = free.linearize(0.0, &q_eq, &drives);
-    let resp = HarmonicSolver::new(&lin.linear).solve(omega)?;
-    let coordinates = lin.linear.coordinate_names.clone();
-    let mut linear: Vec<f64> = resp.displacement.iter().map(|x| x.norm()).collect();
-    linear.push(peak_magnitude(resp.foundation_force_n));
+    let mut linear: Vec<f64> = start
+        .response
+        .displacement
+        .iter()
+        .map(|x| x.norm())
+        .collect();
+    linear.push(peak_magnitude(start.response.foundation_force_n));
+    let free_desc = with_fixed_frequency(machine, omega);
 
     // Time domain: the same description with the rotors prescribed.
     let mut driven_desc = free_desc.clone();
@@ -135,21 +128,18 @@ pub fn driven_steady_state(
         }
     }
     let model = Model::from_description(&driven_desc).map_err(vibrodyn_mbs::AnalysisError::from)?;
-    let n = model.dof();
-    let (mut q0, mut v0) = (vec![0.0; n], vec![0.0; n]);
-    let mut index = Vec::with_capacity(coordinates.len());
-    for (k, name) in coordinates.iter().enumerate() {
-        let j = model
-            .coordinate_index(name)
-            .ok_or_else(|| DrivenError::Integration {
-                omega_rad_s: omega,
-                message: format!("coordinate {name} is missing from the driven model"),
-            })?;
-        let x = resp.displacement[k];
-        q0[j] = q_eq[lin.kept[k]] + x.re;
-        v0[j] = (Complex64::i() * omega * x).re;
-        index.push(j);
-    }
+    let (q0, v0) = start.state_for(&model, 0.0);
+    let index: Vec<usize> = coordinates
+        .iter()
+        .map(|name| {
+            model
+                .coordinate_index(name)
+                .ok_or_else(|| DrivenError::Integration {
+                    omega_rad_s: omega,
+                    message: format!("coordinate {name} is missing from the driven model"),
+                })
+        })
+        .collect::<Result<_, _>>()?;
     let period = 2.0 * PI / omega;
     let dt = period / options.steps_per_period as f64;
     let t0 = options.skip_periods as f64 * period;

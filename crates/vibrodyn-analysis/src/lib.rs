@@ -5,6 +5,8 @@
 
 mod driven;
 mod fourier;
+mod linear_start;
 
 pub use driven::{driven_steady_state, DrivenError, DrivenOptions, DrivenResponse};
 pub use fourier::first_harmonic;
+pub use linear_start::{linear_start, LinearStart};

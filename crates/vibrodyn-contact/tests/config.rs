@@ -18,7 +18,8 @@ fn parses_every_law() {
         NormalLaw::HertzStajerman(HertzStajerman {
             k_h: 1e6,
             p: 1.5,
-            restitution: 0.13
+            restitution: 0.13,
+            rate_regularisation: 0.0,
         })
     );
     assert!(hs.validate().is_ok());

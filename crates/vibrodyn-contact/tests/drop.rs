@@ -68,6 +68,30 @@ fn hertz_stajerman_restitution_is_exactly_r() {
     }
 }
 
+/// The regularised branch switch (`rate_regularisation_m_per_s`) keeps the restitution of
+/// impacts much faster than `v_r`: within 1 % at `v0 / v_r` of 100 and more, converging as
+/// `v_r / v0` shrinks.
+#[test]
+fn regularised_hertz_stajerman_keeps_r_for_fast_impacts() {
+    let (mass, k) = (40.0, 1.0e10);
+    for r in [0.13, 0.5, 0.9] {
+        let mut errors = Vec::new();
+        for v0 in [0.1, 0.4, 1.6] {
+            let law = HertzStajerman::new(k, 1.5, r)
+                .unwrap()
+                .with_rate_regularisation(1e-3)
+                .unwrap();
+            let tc = law.contact_time(mass, v0);
+            let out = impact(&law, mass, v0, 3.0 * tc);
+            let err = (out.ratio - r).abs() / r;
+            println!("R={r} v0={v0}: ratio {:.6} (rel err {err:.2e})", out.ratio);
+            assert!(err < 0.01, "R={r} v0={v0}: ratio {}", out.ratio);
+            errors.push(err);
+        }
+        assert!(errors[0] > errors[2], "R={r}: errors {errors:?}");
+    }
+}
+
 #[test]
 fn elastic_hertz_contact_time() {
     let (mass, v0, k) = (0.2, 1.0, 5.0e7);

@@ -1,8 +1,8 @@
 //! The top level of a machine description and how it is read.
 
 use crate::{
-    BodyDescription, DescriptionError, DragDescription, ExcitationDescription, MotorDescription,
-    RotorDescription, SpringDescription,
+    BodyDescription, DescriptionError, DragDescription, ExcitationDescription, FeedDescription,
+    MotorDescription, RotorDescription, SpringDescription,
 };
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -19,6 +19,11 @@ pub struct MachineHeader {
     /// Free text for people: what the machine is and where its numbers come from.
     #[serde(default)]
     pub description: Option<String>,
+    /// A base description (path relative to this file) whose parts come first; this file adds
+    /// its own parts, and its `[machine]` table replaces the base's. A variant machine is a few
+    /// lines over its base.
+    #[serde(default)]
+    pub extends: Option<String>,
     /// Gravity acceleration in world coordinates, m/s^2 (default none; `[0.0, -9.81]` for a
     /// machine in the vertical plane).
     #[serde(default)]
@@ -71,26 +76,69 @@ pub struct MachineDescription {
     /// Bearing drag (`[[drag]]` tables).
     #[serde(default, rename = "drag")]
     pub drags: Vec<DragDescription>,
+    /// Feed models on working surfaces (`[[feed]]` tables).
+    #[serde(default, rename = "feed")]
+    pub feeds: Vec<FeedDescription>,
 }
 
 impl MachineDescription {
-    /// Reads, parses and validates a description from a TOML file.
+    /// Reads, parses and validates a description from a TOML file (following `extends`).
     pub fn from_path(path: impl AsRef<Path>) -> Result<Self, DescriptionError> {
         let path = path.as_ref();
+        let machine = Self::read_merged(path, 0)?;
+        machine.validate(&path.display().to_string())?;
+        Ok(machine)
+    }
+
+    fn read_merged(path: &Path, depth: usize) -> Result<Self, DescriptionError> {
+        let origin = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|source| DescriptionError::Io {
             path: path.to_path_buf(),
             source,
         })?;
-        Self::from_toml_str(&text, &path.display().to_string())
+        let mut machine = Self::parse(&text, &origin)?;
+        let Some(base) = machine.machine.extends.clone() else {
+            return Ok(machine);
+        };
+        if depth >= 8 {
+            return Err(DescriptionError::Invalid {
+                origin,
+                key: "machine.extends".into(),
+                rule: "more than 8 levels of `extends` (a cycle?)".into(),
+            });
+        }
+        let base_path = path.parent().unwrap_or(Path::new(".")).join(&base);
+        let mut merged = Self::read_merged(&base_path, depth + 1)?;
+        merged.machine = std::mem::take(&mut machine.machine);
+        merged.bodies.append(&mut machine.bodies);
+        merged.springs.append(&mut machine.springs);
+        merged.excitations.append(&mut machine.excitations);
+        merged.rotors.append(&mut machine.rotors);
+        merged.motors.append(&mut machine.motors);
+        merged.drags.append(&mut machine.drags);
+        merged.feeds.append(&mut machine.feeds);
+        Ok(merged)
     }
 
-    /// Parses and validates a description from TOML text; `origin` labels error messages.
+    fn parse(text: &str, origin: &str) -> Result<Self, DescriptionError> {
+        toml::from_str(text).map_err(|e| DescriptionError::Parse {
+            origin: origin.to_string(),
+            message: e.to_string().trim_end().to_string(),
+        })
+    }
+
+    /// Parses and validates a description from TOML text; `origin` labels error messages. A text
+    /// cannot use `extends` (it has no directory to resolve the base from): use [`Self::from_path`].
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, DescriptionError> {
-        let machine: MachineDescription =
-            toml::from_str(text).map_err(|e| DescriptionError::Parse {
+        let machine = Self::parse(text, origin)?;
+        if machine.machine.extends.is_some() {
+            return Err(DescriptionError::Invalid {
                 origin: origin.to_string(),
-                message: e.to_string().trim_end().to_string(),
-            })?;
+                key: "machine.extends".into(),
+                rule: "a description read from text cannot extend a file; read it from a path"
+                    .into(),
+            });
+        }
         machine.validate(origin)?;
         Ok(machine)
     }
@@ -105,6 +153,7 @@ impl MachineDescription {
     pub fn is_multibody(&self) -> bool {
         self.bodies.iter().any(|b| b.joint.is_some())
             || !self.rotors.is_empty()
+            || !self.feeds.is_empty()
             || self.machine.gravity_m_per_s2 != [0.0, 0.0]
     }
 

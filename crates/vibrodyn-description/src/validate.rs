@@ -2,9 +2,11 @@
 
 use crate::{
     CoordinateSource, DampingDescription, DescriptionError, ExcitationFrequencyDescription,
-    ExcitationKind, JointKind, MachineDescription, SpringGeometryDescription, GROUND,
+    ExcitationKind, FeedDescription, JointKind, MachineDescription, SpringGeometryDescription,
+    GROUND,
 };
 use std::collections::HashSet;
+use vibrodyn_contact::TangentialLaw;
 
 struct Checker<'a> {
     origin: &'a str,
@@ -244,6 +246,65 @@ pub(crate) fn validate(machine: &MachineDescription, origin: &str) -> Result<(),
             c.positive("machine.excitation_frequency.min_rad_s".into(), *min_rad_s)?
         }
         None => {}
+    }
+    let mut feed_names = HashSet::new();
+    for (i, feed) in machine.feeds.iter().enumerate() {
+        let key = |k: &str| format!("feed[{i}].{k}");
+        c.name(key("name"), feed.name(), &mut feed_names)?;
+        if machine.body_index(feed.host()).is_none() {
+            return Err(c.fail(
+                key("host"),
+                format!(
+                    "refers to unknown body `{}` (known: {})",
+                    feed.host(),
+                    known(machine)
+                ),
+            ));
+        }
+        c.positive(key("mass_kg"), feed.mass_kg())?;
+        match feed {
+            FeedDescription::AddedMass {
+                surface_angle_rad, ..
+            } => c.finite(key("surface_angle_rad"), *surface_angle_rad)?,
+            FeedDescription::Columns(col) => {
+                c.finite(key("surface_y_m"), col.surface_y_m)?;
+                c.finite_pair(key("surface_extent_m"), col.surface_extent_m)?;
+                let [a, b] = col.surface_extent_m;
+                if a >= b {
+                    return Err(c.fail(
+                        key("surface_extent_m"),
+                        format!("must be [start, end] with start < end (got [{a}, {b}])"),
+                    ));
+                }
+                if col.columns_x_m.is_empty() {
+                    return Err(c.fail(key("columns_x_m"), "needs at least one column"));
+                }
+                for (k, x) in col.columns_x_m.iter().enumerate() {
+                    if !(x.is_finite() && *x >= a && *x <= b) {
+                        return Err(c.fail(
+                            format!("feed[{i}].columns_x_m[{k}]"),
+                            format!(
+                                "column at {x} m lies outside the working surface [{a}, {b}] m"
+                            ),
+                        ));
+                    }
+                }
+                if col.layers == 0 {
+                    return Err(c.fail(key("layers"), "a column needs at least one layer"));
+                }
+                if let Err(e) = col.contact.validate() {
+                    return Err(c.fail(key("contact"), e.to_string()));
+                }
+                if matches!(col.contact.tangential, TangentialLaw::CundallStrack(_)) {
+                    return Err(c.fail(
+                        key("contact.tangential.law"),
+                        "the column model needs a history-free tangential law \
+                         (`regularised_coulomb` or `frictionless`): its forces are evaluated at \
+                         every stage of a multi-stage integrator",
+                    ));
+                }
+            }
+        }
     }
     let end_exists = |name: &str| name == GROUND || machine.body_index(name).is_some();
     let mut spring_names = HashSet::new();

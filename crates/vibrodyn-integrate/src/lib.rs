@@ -49,6 +49,7 @@ mod stepper;
 pub mod symplectic_euler;
 mod system;
 pub mod velocity_verlet;
+pub mod work_precision;
 
 pub use divergence::StateQuantity;
 pub use dopri5::{Dopri5, StepOutcome};

@@ -6,15 +6,16 @@
 //! unbalance mass on a revolute joint at its axis, centre of mass `eccentricity_m` from the axis; a
 //! `[[motor]]` a [`KlossMotor`]; a `[[drag]]` a [`BearingDrag`]; an `[[excitation]]` a
 //! [`HarmonicForce`] along world x at the body's centre of mass, at the machine's fixed excitation
-//! frequency.
+//! frequency; an added-mass `[[feed]]` a body on a prismatic joint along the host's surface (column
+//! feeds are attached by `vibrodyn-feed`).
 
 use crate::elements::{
     Attachment, BearingDrag, HarmonicForce, KlossMotor, SpringDamper, SpringGeometry, StallSpeed,
 };
 use crate::{BodySpec, JointMotion, JointSpec, Model, ModelBuilder, ModelError, Ref, TimeFunction};
 use vibrodyn_description::{
-    CoordinateSource, ExcitationFrequencyDescription, ExcitationKind, JointDescription, JointKind,
-    MachineDescription, SpringGeometryDescription, GROUND,
+    CoordinateSource, ExcitationFrequencyDescription, ExcitationKind, FeedDescription,
+    JointDescription, JointKind, MachineDescription, SpringGeometryDescription, GROUND,
 };
 use vibrodyn_harmonic::AmplitudeLaw;
 
@@ -52,6 +53,24 @@ pub fn builder_from_description(machine: &MachineDescription) -> Result<ModelBui
         b = b.body(
             BodySpec::new(&rotor.name, rotor.mass_kg, joint).inertia(rotor.polar_inertia_kg_m2),
         );
+    }
+    for feed in &machine.feeds {
+        // Added mass is a body (free along the surface, moving with the host normal to it); the
+        // column feed has its own dynamics and is attached by `vibrodyn-feed`.
+        if let FeedDescription::AddedMass {
+            name,
+            host,
+            mass_kg,
+            surface_angle_rad,
+        } = feed
+        {
+            let axis = [surface_angle_rad.cos(), surface_angle_rad.sin()];
+            b = b.body(BodySpec::new(
+                name,
+                *mass_kg,
+                JointSpec::prismatic(host, axis),
+            ));
+        }
     }
     for s in &machine.springs {
         let geometry = match s.geometry {

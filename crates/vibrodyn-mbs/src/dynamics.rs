@@ -140,6 +140,24 @@ impl Dynamics {
         Ok(())
     }
 
+    /// Solves `M(q) a = rhs` in place with the mass matrix of the last kinematics update (call
+    /// [`Self::generalized_force`] first, add any external generalized forces to its output, then
+    /// solve: how feed models couple to the machine without entering its mass matrix).
+    pub fn solve_mass(
+        &mut self,
+        model: &Model,
+        t: f64,
+        rhs: &mut [f64],
+    ) -> Result<(), SimulationError> {
+        self.assemble_mass(model);
+        self.factor.copy_from(&self.mass);
+        if !cholesky_in_place(&mut self.factor) {
+            return Err(SimulationError::SingularMass { t_s: t });
+        }
+        cholesky_solve(&self.factor, rhs);
+        Ok(())
+    }
+
     /// Sum of the forces the elements pass to the ground at `(t, q, v)`, N (world frame).
     pub fn ground_force(&mut self, model: &Model, t: f64, q: &[f64], v: &[f64]) -> [f64; 2] {
         self.update(model, t, q, v);

@@ -69,12 +69,29 @@ impl Model {
                     jac[(r, c)] = (fp[i] - fm[i]) / (2.0 * h);
                 }
             }
-            let rhs = DVector::from_iterator(m, free.iter().map(|&i| -f[i]));
-            let step = jac.lu().solve(&rhs).ok_or_else(|| SimulationError::NoEquilibrium {
+            // A neutral coordinate (no generalized force and no stiffness, e.g. a feed mass free
+            // along the trough) has no equilibrium condition: keep it where it is.
+            let scale = jac.amax().max(f64::MIN_POSITIVE);
+            let active: Vec<usize> = (0..m)
+                .filter(|&r| {
+                    let row = (0..m).map(|c| jac[(r, c)].abs()).fold(0.0, f64::max);
+                    let col = (0..m).map(|c| jac[(c, r)].abs()).fold(0.0, f64::max);
+                    row.max(col) > 1e-12 * scale || f[free[r]].abs() > tol
+                })
+                .collect();
+            let reduced = DMatrix::from_fn(active.len(), active.len(), |r, c| {
+                jac[(active[r], active[c])]
+            });
+            let rhs = DVector::from_iterator(active.len(), active.iter().map(|&r| -f[free[r]]));
+            let reduced_step = reduced.lu().solve(&rhs).ok_or_else(|| SimulationError::NoEquilibrium {
                 iterations: iteration + 1,
                 residual,
                 hint: "the stiffness matrix is singular: a coordinate without a restoring force (hold it, or add a spring)".into(),
             })?;
+            let mut step = DVector::zeros(m);
+            for (k, &r) in active.iter().enumerate() {
+                step[r] = reduced_step[k];
+            }
             for (c, &j) in free.iter().enumerate() {
                 q[j] += step[c];
             }

@@ -2,7 +2,7 @@
 //! description (lumped directly; multibody by static equilibrium and linearization).
 
 use crate::{EquilibriumOptions, Model, ModelError, SimulationError};
-use vibrodyn_description::{CoordinateSource, MachineDescription};
+use vibrodyn_description::{CoordinateSource, FeedDescription, MachineDescription};
 use vibrodyn_harmonic::LinearModel;
 
 /// Why a description has no linear model.
@@ -29,7 +29,8 @@ pub enum AnalysisError {
 /// A lumped description maps directly ([`LinearModel::from_description`]). A multibody one is
 /// compiled, its static equilibrium found under gravity with the rotor angles held, and it is
 /// linearized about it with every rotor that owns its angle turning at the analysis frequency
-/// (geared rotors follow through their ratio); motors and drag do not enter.
+/// (geared rotors follow through their ratio); motors and drag do not enter. Column feeds enter as
+/// added mass on their host.
 pub fn linear_model(machine: &MachineDescription) -> Result<LinearModel, AnalysisError> {
     if !machine.is_multibody() {
         return Ok(LinearModel::from_description(machine));
@@ -46,6 +47,20 @@ pub fn linear_model(machine: &MachineDescription) -> Result<LinearModel, Analysi
             });
         }
     }
+    // A column feed enters the frequency response as added mass (the linear limit of a feed that
+    // stays in contact and slides freely along the surface).
+    let mut machine = machine.clone();
+    for feed in &mut machine.feeds {
+        if let FeedDescription::Columns(c) = feed {
+            *feed = FeedDescription::AddedMass {
+                name: c.name.clone(),
+                host: c.host.clone(),
+                mass_kg: c.mass_kg,
+                surface_angle_rad: 0.0,
+            };
+        }
+    }
+    let machine = &machine;
     let model = Model::from_description(machine)?;
     let drives: Vec<(usize, f64)> = machine
         .rotors

@@ -28,6 +28,14 @@ pub struct HertzStajerman {
     pub p: f64,
     /// Restitution `R` in (0, 1] (key `restitution`); the paper uses 0.13.
     pub restitution: f64,
+    /// Regularisation of the branch switch `sgn(delta')`, m/s (key
+    /// `rate_regularisation_m_per_s`, default 0: the literal sign). With `v_r > 0` the sign is
+    /// replaced by `clamp(delta' / v_r, -1, 1)`: the force is then continuous in the rate, a contact
+    /// at rest has the unique overlap `(2 W / ((1 + R^2) k_H))^(1/p)`, and explicit integrators do
+    /// not chatter between the branches; impacts faster than `v_r` keep their restitution `R`
+    /// up to O(v_r / v0).
+    #[serde(default, rename = "rate_regularisation_m_per_s")]
+    pub rate_regularisation: f64,
 }
 
 impl HertzStajerman {
@@ -40,9 +48,17 @@ impl HertzStajerman {
             k_h,
             p,
             restitution,
+            rate_regularisation: 0.0,
         };
         law.validate()?;
         Ok(law)
+    }
+
+    /// The same law with the branch switch regularised over `v_r` m/s (see the field).
+    pub fn with_rate_regularisation(mut self, v_r: f64) -> Result<Self, ConfigError> {
+        self.rate_regularisation = v_r;
+        self.validate()?;
+        Ok(self)
     }
 
     /// Loading-branch force `k_H δ^p` (0 for δ ≤ 0).
@@ -89,13 +105,16 @@ impl NormalContactLaw for HertzStajerman {
             return 0.0;
         }
         // sgn(δ) = 1 here; sgn(δ̇) with sgn(0) = 0 (NaN treated as 0).
-        let s = if overlap_rate > 0.0 {
+        let s = if self.rate_regularisation > 0.0 {
+            (overlap_rate / self.rate_regularisation).clamp(-1.0, 1.0)
+        } else if overlap_rate > 0.0 {
             1.0
         } else if overlap_rate < 0.0 {
             -1.0
         } else {
             0.0
         };
+        let s = if s.is_nan() { 0.0 } else { s };
         let r2 = self.restitution * self.restitution;
         let factor = 1.0 - 0.5 * (1.0 - r2) * (1.0 - s);
         non_negative(self.k_h * pow_p(overlap, self.p) * factor)
@@ -112,7 +131,12 @@ impl NormalContactLaw for HertzStajerman {
     fn validate(&self) -> Result<(), ConfigError> {
         rules::positive(Self::LAW, "stiffness_n_per_m_pow_p", self.k_h)?;
         rules::exponent(Self::LAW, "exponent_p", self.p)?;
-        rules::restitution(Self::LAW, "restitution", self.restitution)
+        rules::restitution(Self::LAW, "restitution", self.restitution)?;
+        rules::non_negative(
+            Self::LAW,
+            "rate_regularisation_m_per_s",
+            self.rate_regularisation,
+        )
     }
 }
 

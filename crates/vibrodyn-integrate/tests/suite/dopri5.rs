@@ -158,3 +158,59 @@ fn step_bounds_are_respected() {
     assert!(err.to_string().contains("min_step_s"), "{err}");
     assert!(state.q[0].is_finite());
 }
+
+/// Nonlinear pendulum `q'' = -sin q`, amplitude 1 rad.
+struct Pendulum;
+
+impl vibrodyn_integrate::SecondOrderSystem for Pendulum {
+    fn dof(&self) -> usize {
+        1
+    }
+    fn acceleration(&mut self, _t: f64, q: &[f64], _v: &[f64], a: &mut [f64]) {
+        a[0] = -q[0].sin();
+    }
+}
+
+/// The global error is proportional to the tolerance: the least-squares slope of log(error)
+/// against log(tol) is 1 within 0.1, on the damped oscillator (closed form, tol 1e-5..1e-10)
+/// and on the nonlinear pendulum over [0, 10] (reference: dopri5 at tol = 1e-14,
+/// tol 1e-6..1e-11).
+#[test]
+fn error_versus_tolerance_has_slope_one() {
+    let tols = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10];
+    let errs: Vec<f64> = tols.iter().map(|&t| final_error(t).0).collect();
+    let s = vibrodyn_integrate::work_precision::log_log_slope(&tols, &errs);
+    eprintln!("dopri5 damped oscillator: slope of log error vs log tol = {s:.4}");
+    assert!((s - 1.0).abs() < 0.1, "slope {s}");
+
+    let pendulum = |tol: f64| {
+        let scheme: Scheme = format!("dopri5:rtol={tol},atol={tol}").parse().unwrap();
+        let mut state = State::new(vec![1.0], vec![0.0]);
+        vibrodyn_integrate::integrate(
+            &mut Pendulum,
+            &scheme,
+            0.0,
+            10.0,
+            &mut state,
+            &mut NoObserver,
+        )
+        .unwrap();
+        state
+    };
+    let reference = pendulum(1e-14);
+    let tols = [1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11];
+    let errs: Vec<f64> = tols
+        .iter()
+        .map(|&t| {
+            let s = pendulum(t);
+            ((s.q[0] - reference.q[0]).powi(2) + (s.v[0] - reference.v[0]).powi(2)).sqrt()
+        })
+        .collect();
+    let s = vibrodyn_integrate::work_precision::log_log_slope(&tols, &errs);
+    eprintln!(
+        "dopri5 pendulum: tol {}, errors {}, slope = {s:.4}",
+        crate::common::sci(&tols),
+        crate::common::sci(&errs)
+    );
+    assert!((s - 1.0).abs() < 0.1, "slope {s}");
+}

@@ -1,0 +1,125 @@
+//! Contact models of the bed: the exact LAMMPS `pair granular` law of the peer workload, or any
+//! normal + tangential pair of laws from `vibrodyn-contact`, behind one evaluation call.
+
+mod generic;
+mod lammps;
+
+pub use lammps::LammpsGranular;
+
+use vibrodyn_contact::ContactParameters;
+
+use crate::error::DemError;
+
+/// Per-contact tangential history: two numbers whose meaning depends on the model
+/// (LAMMPS: the tangential displacement vector ξ \[m\]; `vibrodyn-contact` laws: the
+/// Cundall–Strack spring elongation \[m\] and the peak overlap \[m\]). Zero for a new contact.
+pub type History = [f64; 2];
+
+/// Kinematics of one contact as seen from particle `i` (the partner is another particle or a
+/// wall).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactKinematics {
+    /// Unit normal from the partner to particle `i`.
+    pub normal: [f64; 2],
+    /// Overlap δ > 0 \[m\].
+    pub overlap_m: f64,
+    /// Effective radius `r_i r_j/(r_i + r_j)` (wall: `r_i`) \[m\].
+    pub r_eff_m: f64,
+    /// Effective mass `m_i m_j/(m_i + m_j)` (wall: `m_i`) \[kg\].
+    pub m_eff_kg: f64,
+    /// Velocity of `i`'s centre minus the partner's (wall: minus the wall material velocity)
+    /// \[m/s\].
+    pub relative_velocity_m_s: [f64; 2],
+    /// `r_i ω_i + r_j ω_j` (wall: `r_i ω_i`) \[m/s\]: the rotational part of the slip.
+    pub spin_velocity_m_s: f64,
+}
+
+/// Force of one contact on particle `i`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactOutput {
+    /// Total contact force on `i` \[N\].
+    pub force_n: [f64; 2],
+    /// Its tangential part \[N\] (the part that makes torque).
+    pub tangential_n: [f64; 2],
+}
+
+/// A contact model for particle–particle or particle–wall contacts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ContactModel {
+    /// LAMMPS `pair_style granular` with `hertz ... tangential mindlin ... damping tsuji
+    /// limit_damping` (see [`LammpsGranular`]).
+    Lammps(LammpsGranular),
+    /// A normal and a tangential law from `vibrodyn-contact` (Hertz–Stajerman, Hunt–Crossley,
+    /// linear spring–dashpot; regularised Coulomb, Cundall–Strack, frictionless). These laws
+    /// use absolute stiffnesses (no radius scaling) and a scalar tangential spring along the
+    /// contact tangent.
+    Law(ContactParameters),
+}
+
+impl ContactModel {
+    /// Check the parameters.
+    pub fn validate(&self) -> Result<(), DemError> {
+        match self {
+            Self::Lammps(l) => l.validate(),
+            Self::Law(p) => p.validate().map_err(DemError::from),
+        }
+    }
+
+    /// Evaluate the contact. With `dt_s > 0` the history is advanced over one step (rotated onto
+    /// the current tangent and incremented by the slip); with `dt_s = 0` it is only read (and
+    /// clipped to the Coulomb limit), as LAMMPS does in its setup force evaluation.
+    #[inline]
+    pub fn evaluate(
+        &self,
+        k: &ContactKinematics,
+        history: &mut History,
+        dt_s: f64,
+    ) -> ContactOutput {
+        match self {
+            Self::Lammps(l) => l.evaluate(k, history, dt_s),
+            Self::Law(p) => generic::evaluate(p, k, history, dt_s),
+        }
+    }
+
+    /// The model with per-evaluation constants precomputed (the Tsuji coefficient).
+    pub(crate) fn prepared(&self) -> Prepared {
+        match *self {
+            Self::Lammps(l) => Prepared::Lammps(l, l.alpha()),
+            Self::Law(p) => Prepared::Law(p),
+        }
+    }
+
+    /// Elastic energy \[J\] stored at `overlap_m` on the loading branch (for energy checks).
+    pub fn elastic_energy_j(&self, overlap_m: f64, r_eff_m: f64) -> f64 {
+        if overlap_m <= 0.0 {
+            return 0.0;
+        }
+        match self {
+            Self::Lammps(l) => 0.4 * l.kn_pa * r_eff_m.sqrt() * overlap_m.powf(2.5),
+            Self::Law(p) => generic::elastic_energy_j(p, overlap_m),
+        }
+    }
+}
+
+/// A [`ContactModel`] with its constants precomputed for one force evaluation.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Prepared {
+    Lammps(LammpsGranular, f64),
+    Law(ContactParameters),
+}
+
+impl Prepared {
+    /// Same as [`ContactModel::evaluate`].
+    #[inline]
+    pub(crate) fn evaluate(
+        &self,
+        k: &ContactKinematics,
+        history: &mut History,
+        dt_s: f64,
+    ) -> ContactOutput {
+        match self {
+            Self::Lammps(l, alpha) => l.evaluate_with_alpha(k, history, dt_s, *alpha),
+            Self::Law(p) => generic::evaluate(p, k, history, dt_s),
+        }
+    }
+}

@@ -1,0 +1,49 @@
+//! A native 2D discrete-element (DEM) particle bed for vibrodyn: discs or spheres confined to
+//! the plane, on walls attached to a moving frame (the trough body), with deterministic
+//! parallel force evaluation. See `docs/dem.md`.
+//!
+//! * [`DemBed`]: the bed. Its own velocity-Verlet integrator ([`DemBed::step`]) reproduces
+//!   LAMMPS' `fix nve/sphere`; the coupling interface [`DemBed::accelerations`] +
+//!   [`DemBed::commit_step`] lets a multibody integrator advance the bed with the machine and
+//!   returns the [`WallLoad`] on the walls.
+//! * [`law`]: contact models, the exact LAMMPS granular law of the peer workload
+//!   ([`LammpsGranular`]) and the laws of `vibrodyn-contact`.
+//! * [`Wall`], [`WallFrame`]: floors and segments in the moving frame.
+//! * [`LatticeFill`], [`settle()`], [`Checkpoint`], [`LammpsData`]: making, settling, saving and
+//!   importing beds.
+//!
+//! Forces are bitwise identical for any number of rayon threads: pair forces are written to a
+//! pair-ordered buffer and gathered per particle in a fixed order.
+#![warn(missing_docs)]
+
+pub mod bed;
+pub mod checkpoint;
+pub mod config;
+pub mod error;
+pub mod fill;
+mod forces;
+pub mod frame;
+mod history;
+pub mod lammps_data;
+pub mod law;
+pub mod neighbor;
+pub mod particles;
+pub mod radii;
+pub mod rng;
+pub mod settle;
+pub mod stats;
+mod verlet;
+pub mod walls;
+
+pub use bed::DemBed;
+pub use checkpoint::Checkpoint;
+pub use config::BedConfig;
+pub use error::DemError;
+pub use fill::{FillAmount, Filled, LatticeFill};
+pub use frame::{WallFrame, WallLoad};
+pub use lammps_data::LammpsData;
+pub use law::{ContactModel, LammpsGranular};
+pub use particles::{MassModel, Particles};
+pub use radii::RadiusDistribution;
+pub use settle::{settle, SettleOptions, SettleReport};
+pub use walls::Wall;

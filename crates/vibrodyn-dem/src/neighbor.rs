@@ -1,0 +1,228 @@
+//! Neighbour search: a linked-cell grid (counting sort) builds a Verlet pair list with a skin,
+//! in a deterministic order (ascending `(i, j)`, `i < j`), plus the per-particle incidence
+//! lists the force gather walks.
+
+use rayon::prelude::*;
+
+/// Particles per parallel work item of the list build.
+const BUILD_CHUNK: usize = 256;
+
+/// Minimum-image `dx` for an optional period along x.
+#[inline]
+pub(crate) fn min_image(dx: f64, period_m: Option<f64>) -> f64 {
+    match period_m {
+        Some(p) => dx - p * (dx / p).round(),
+        None => dx,
+    }
+}
+
+/// Verlet pair list: every pair closer than `r_i + r_j + skin` at build time. It is rebuilt when
+/// some particle has moved more than half the skin since (skin 0: every evaluation), so it
+/// always contains every touching pair.
+#[derive(Debug, Clone)]
+pub struct NeighborList {
+    skin_m: f64,
+    period_m: Option<f64>,
+    /// Pairs `(i, j)`, `i < j`, sorted ascending.
+    pub(crate) pairs: Vec<[u32; 2]>,
+    /// `incidence[offsets[k]..offsets[k + 1]]` lists the pairs of particle `k` in ascending pair
+    /// order, as `2 p` (k is the first of pair p) or `2 p + 1` (k is the second).
+    pub(crate) offsets: Vec<u32>,
+    pub(crate) incidence: Vec<u32>,
+    build_xy: Vec<[f64; 2]>,
+    valid: bool,
+    builds: u64,
+}
+
+impl NeighborList {
+    /// Empty list with the given skin \[m\] and optional x period \[m\].
+    pub fn new(skin_m: f64, period_m: Option<f64>) -> Self {
+        Self {
+            skin_m,
+            period_m,
+            pairs: Vec::new(),
+            offsets: Vec::new(),
+            incidence: Vec::new(),
+            build_xy: Vec::new(),
+            valid: false,
+            builds: 0,
+        }
+    }
+
+    /// Number of builds so far.
+    pub fn builds(&self) -> u64 {
+        self.builds
+    }
+
+    /// Number of pairs in the list.
+    pub fn len(&self) -> usize {
+        self.pairs.len()
+    }
+
+    /// True when the list holds no pair.
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+
+    /// Forget the list (the next check rebuilds).
+    pub fn invalidate(&mut self) {
+        self.valid = false;
+    }
+
+    /// Whether the list must be rebuilt for positions `q` (packed x, y, θ).
+    pub fn needs_rebuild(&self, q: &[f64]) -> bool {
+        if !self.valid || self.skin_m == 0.0 || self.build_xy.len() * 3 != q.len() {
+            return true;
+        }
+        let lim2 = 0.25 * self.skin_m * self.skin_m;
+        self.build_xy.iter().zip(q.chunks_exact(3)).any(|(b, p)| {
+            let dx = min_image(p[0] - b[0], self.period_m);
+            let dy = p[1] - b[1];
+            dx * dx + dy * dy > lim2
+        })
+    }
+
+    /// Rebuild from positions `q` (packed, finite) and radii.
+    pub fn build(&mut self, q: &[f64], radius_m: &[f64]) {
+        let n = radius_m.len();
+        let r_max = radius_m.iter().fold(0.0f64, |a, &b| a.max(b));
+        let cell = 2.0 * r_max + self.skin_m;
+        let xs = |i: usize| match self.period_m {
+            Some(p) => q[3 * i].rem_euclid(p),
+            None => q[3 * i],
+        };
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for i in 0..n {
+            let x = xs(i);
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(q[3 * i + 1]);
+            y1 = y1.max(q[3 * i + 1]);
+        }
+        let (ncx, cell_w) = match self.period_m {
+            Some(p) => {
+                x0 = 0.0;
+                let nc = ((p / cell).floor() as usize).max(1);
+                (nc, p / nc as f64)
+            }
+            None => (((x1 - x0) / cell).floor() as usize + 1, cell),
+        };
+        let mut ncy = ((y1 - y0) / cell).floor() as usize + 1;
+        let mut cell_h = cell;
+        // A particle flung far away must not blow up the grid: cap the cell count.
+        let max_cells = 4 * n + 64;
+        if ncx.saturating_mul(ncy) > max_cells {
+            ncy = (max_cells / ncx).max(1);
+            cell_h = ((y1 - y0) / ncy as f64).max(cell) * (1.0 + 1e-12);
+        }
+        let ncx_f = ncx;
+        let cell_of = |i: usize| -> (usize, usize) {
+            let cx = (((xs(i) - x0) / cell_w).floor() as usize).min(ncx_f - 1);
+            let cy = (((q[3 * i + 1] - y0) / cell_h).floor() as usize).min(ncy - 1);
+            (cx, cy)
+        };
+        // Counting sort into cells; particles of a cell stay in ascending index order.
+        let ncell = ncx * ncy;
+        let mut start = vec![0u32; ncell + 1];
+        let mut cell_idx = Vec::with_capacity(n);
+        for i in 0..n {
+            let (cx, cy) = cell_of(i);
+            let c = cy * ncx + cx;
+            cell_idx.push((cx, cy));
+            start[c + 1] += 1;
+        }
+        for c in 0..ncell {
+            start[c + 1] += start[c];
+        }
+        let mut fill = start.clone();
+        let mut sorted = vec![0u32; n];
+        for (i, &(cx, cy)) in cell_idx.iter().enumerate() {
+            let c = cy * ncx + cx;
+            sorted[fill[c] as usize] = i as u32;
+            fill[c] += 1;
+        }
+        // Neighbour x columns, deduplicated when the periodic grid is narrower than 3 cells.
+        let period = self.period_m;
+        let skin = self.skin_m;
+        let columns = |cx: usize| -> ([usize; 3], usize) {
+            match period {
+                Some(_) if ncx >= 3 => ([(cx + ncx - 1) % ncx, cx, (cx + 1) % ncx], 3),
+                Some(_) => ([0, 1, 0], ncx),
+                None => {
+                    let lo = cx.saturating_sub(1);
+                    let hi = (cx + 1).min(ncx - 1);
+                    let mut c = [0; 3];
+                    let mut k = 0;
+                    for x in lo..=hi {
+                        c[k] = x;
+                        k += 1;
+                    }
+                    (c, k)
+                }
+            }
+        };
+        let nchunks = n.div_ceil(BUILD_CHUNK);
+        let chunks: Vec<Vec<[u32; 2]>> = (0..nchunks)
+            .into_par_iter()
+            .map(|ch| {
+                let mut out = Vec::new();
+                let mut js: Vec<u32> = Vec::new();
+                for i in ch * BUILD_CHUNK..((ch + 1) * BUILD_CHUNK).min(n) {
+                    js.clear();
+                    let (cx, cy) = cell_idx[i];
+                    let (cols, ncol) = columns(cx);
+                    let (xi, yi, ri) = (q[3 * i], q[3 * i + 1], radius_m[i]);
+                    for cyy in cy.saturating_sub(1)..=(cy + 1).min(ncy - 1) {
+                        for &cxx in &cols[..ncol] {
+                            let c = cyy * ncx + cxx;
+                            for &j in &sorted[start[c] as usize..start[c + 1] as usize] {
+                                let ju = j as usize;
+                                if ju <= i {
+                                    continue;
+                                }
+                                let dx = min_image(xi - q[3 * ju], period);
+                                let dy = yi - q[3 * ju + 1];
+                                let cut = ri + radius_m[ju] + skin;
+                                if dx * dx + dy * dy < cut * cut {
+                                    js.push(j);
+                                }
+                            }
+                        }
+                    }
+                    js.sort_unstable();
+                    out.extend(js.iter().map(|&j| [i as u32, j]));
+                }
+                out
+            })
+            .collect();
+        self.pairs.clear();
+        for c in chunks {
+            self.pairs.extend_from_slice(&c);
+        }
+        // Incidence lists (CSR), in ascending pair order for every particle.
+        self.offsets.clear();
+        self.offsets.resize(n + 1, 0);
+        for p in &self.pairs {
+            self.offsets[p[0] as usize + 1] += 1;
+            self.offsets[p[1] as usize + 1] += 1;
+        }
+        for k in 0..n {
+            self.offsets[k + 1] += self.offsets[k];
+        }
+        let mut pos = self.offsets.clone();
+        self.incidence.clear();
+        self.incidence.resize(2 * self.pairs.len(), 0);
+        for (p, pair) in self.pairs.iter().enumerate() {
+            let (i, j) = (pair[0] as usize, pair[1] as usize);
+            self.incidence[pos[i] as usize] = 2 * p as u32;
+            pos[i] += 1;
+            self.incidence[pos[j] as usize] = 2 * p as u32 + 1;
+            pos[j] += 1;
+        }
+        self.build_xy.clear();
+        self.build_xy
+            .extend(q.chunks_exact(3).map(|p| [p[0], p[1]]));
+        self.valid = true;
+        self.builds += 1;
+    }
+}

@@ -1,0 +1,290 @@
+//! The paper's layered column model (section 4, eqs. 7-9).
+//!
+//! Columns stand at fixed places `x_k` of the host's working surface (material flows through
+//! them); each holds `L` layers, point masses with a tangential coordinate `xi` (world x) and a
+//! normal coordinate `eta` (world y), of zero thickness as in eq. (7): layer `j` presses on layer
+//! `j - 1` when `eta_j < eta_{j-1}`, the bottom layer on the surface when it is below the column's
+//! surface point `P_k`.
+//!
+//! The bottom contact is measured at the column's place, not under the layer's drifting
+//! position: `delta = cos(theta) (P_y - eta)`, with `theta` the host's angle. Without this
+//! re-centring a layer transported a metre along a surface tilted by `theta` would see its overlap
+//! change by `theta` metres per metre (model-notes: the contact and reaction points drift apart
+//! and the coupling becomes non-conservative). The normal force is applied as the gradient of the
+//! contact energy in this `delta`: `F cos(theta)` vertically on the layer, the opposite at `P_k`
+//! on the host plus the small torque `F sin(theta) (P_y - eta)`, so that the normal contact does
+//! no net work over a closed elastic cycle. Friction acts along the surface at `P_k`.
+
+use crate::{FeedModel, FeedPower, HostLoad, HostState};
+use vibrodyn_contact::{
+    ContactForce, ContactParameters, ContactState, NormalContactLaw, NormalState,
+};
+
+/// Columns of stacked layers on a host's working surface.
+#[derive(Debug, Clone)]
+pub struct LayeredColumns {
+    name: String,
+    columns_x_m: Vec<f64>,
+    surface_y_m: f64,
+    layers: usize,
+    layer_mass_kg: Vec<f64>,
+    contact: ContactParameters,
+    states: Vec<ContactState>,
+}
+
+/// One evaluated contact.
+struct Contact {
+    /// Index of the upper layer.
+    upper: usize,
+    /// Index of the lower layer, or None for the host surface.
+    lower: Option<usize>,
+    /// Host surface point of the column (for the bottom contact).
+    surface_point: [f64; 2],
+    /// Normal and tangential force (on the upper body).
+    force: ContactForce,
+    /// Overlap rate, m/s.
+    overlap_rate: f64,
+    /// Slip velocity of the upper body relative to the lower, m/s.
+    slip: f64,
+}
+
+impl LayeredColumns {
+    /// Columns at `columns_x_m` (host frame) on a surface at height `surface_y_m`, each of
+    /// `layers` layers of the given masses (column-major: column 0 bottom to top, then column 1,
+    /// ...), with contact laws `contact`.
+    pub fn new(
+        name: &str,
+        columns_x_m: Vec<f64>,
+        surface_y_m: f64,
+        layers: usize,
+        layer_mass_kg: Vec<f64>,
+        contact: ContactParameters,
+    ) -> Self {
+        let n = columns_x_m.len() * layers;
+        assert_eq!(layer_mass_kg.len(), n, "one mass per layer");
+        LayeredColumns {
+            name: name.to_string(),
+            columns_x_m,
+            surface_y_m,
+            layers,
+            layer_mass_kg,
+            contact,
+            states: vec![ContactState::default(); n],
+        }
+    }
+
+    /// Equal split of `mass_kg` over `columns * layers` layers (a bed of uniform depth).
+    pub fn equal_split(mass_kg: f64, columns: usize, layers: usize) -> Vec<f64> {
+        vec![mass_kg / (columns * layers) as f64; columns * layers]
+    }
+
+    /// Number of columns.
+    pub fn columns(&self) -> usize {
+        self.columns_x_m.len()
+    }
+
+    /// Layers per column.
+    pub fn layers(&self) -> usize {
+        self.layers
+    }
+
+    /// The contact laws.
+    pub fn contact(&self) -> &ContactParameters {
+        &self.contact
+    }
+
+    /// Index of layer `j` (0 = bottom) of column `k`.
+    pub fn layer_index(&self, k: usize, j: usize) -> usize {
+        k * self.layers + j
+    }
+
+    /// Overlap (m) at which the loading branch of the normal law carries `weight_n`.
+    pub fn static_overlap(&self, weight_n: f64) -> f64 {
+        let law = &self.contact.normal;
+        let force = |d: f64| law.force(d, f64::MIN_POSITIVE, &mut NormalState::default());
+        let mut hi = 1e-9;
+        while force(hi) < weight_n && hi < 1.0 {
+            hi *= 2.0;
+        }
+        let mut lo = 0.0;
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if force(mid) < weight_n {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
+    /// Weight (N) resting on the contact below layer `j` of column `k`.
+    fn weight_on(&self, k: usize, j: usize, g: f64) -> f64 {
+        (j..self.layers)
+            .map(|i| self.layer_mass_kg[self.layer_index(k, i)])
+            .sum::<f64>()
+            * g
+    }
+
+    /// Visits every contact at `(host, q, v)`, bottom up, column by column.
+    fn contacts(
+        &mut self,
+        host: &HostState,
+        q: &[f64],
+        v: &[f64],
+        mut visit: impl FnMut(&Contact),
+    ) {
+        let (s, c) = host.angle_rad.sin_cos();
+        let w = host.angular_velocity_rad_s;
+        for k in 0..self.columns_x_m.len() {
+            let (p, pv) = host.point([self.columns_x_m[k], self.surface_y_m]);
+            for j in 0..self.layers {
+                let i = k * self.layers + j;
+                let (y, vy, vx) = (q[2 * i + 1], v[2 * i + 1], v[2 * i]);
+                let (overlap, overlap_rate, slip, lower) = if j == 0 {
+                    let gap = p[1] - y;
+                    let slip = c * (vx - pv[0]) + s * (vy - pv[1]);
+                    (c * gap, c * (pv[1] - vy) - s * w * gap, slip, None)
+                } else {
+                    let b = i - 1;
+                    (q[2 * b + 1] - y, v[2 * b + 1] - vy, vx - v[2 * b], Some(b))
+                };
+                let force =
+                    self.contact
+                        .evaluate(overlap, overlap_rate, slip, 0.0, &mut self.states[i]);
+                visit(&Contact {
+                    upper: i,
+                    lower,
+                    surface_point: p,
+                    force,
+                    overlap_rate,
+                    slip,
+                });
+            }
+        }
+    }
+}
+
+impl FeedModel for LayeredColumns {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn dof(&self) -> usize {
+        2 * self.layer_mass_kg.len()
+    }
+
+    fn coordinate_name(&self, i: usize) -> String {
+        let layer = i / 2;
+        let (k, j) = (layer / self.layers, layer % self.layers);
+        let axis = if i.is_multiple_of(2) { "xi" } else { "eta" };
+        format!("{}.c{k}l{j}.{axis}", self.name)
+    }
+
+    fn initial_state(&self, host: &HostState, gravity_m_s2: [f64; 2]) -> (Vec<f64>, Vec<f64>) {
+        // The component of gravity pressing the layers onto the surface (normal of the host).
+        let (s, c) = host.angle_rad.sin_cos();
+        let g = (gravity_m_s2[0] * s - gravity_m_s2[1] * c).max(0.0);
+        let mut q = vec![0.0; self.dof()];
+        let mut v = vec![0.0; self.dof()];
+        for k in 0..self.columns_x_m.len() {
+            let (p, pv) = host.point([self.columns_x_m[k], self.surface_y_m]);
+            let mut y = p[1];
+            for j in 0..self.layers {
+                let i = self.layer_index(k, j);
+                y -= self.static_overlap(self.weight_on(k, j, g));
+                q[2 * i] = p[0];
+                q[2 * i + 1] = y;
+                v[2 * i] = pv[0];
+                v[2 * i + 1] = pv[1];
+            }
+        }
+        (q, v)
+    }
+
+    fn evaluate(
+        &mut self,
+        _t: f64,
+        host: &HostState,
+        gravity_m_s2: [f64; 2],
+        q: &[f64],
+        v: &[f64],
+        a: &mut [f64],
+    ) -> HostLoad {
+        for i in 0..self.layer_mass_kg.len() {
+            a[2 * i] = 0.0;
+            a[2 * i + 1] = 0.0;
+        }
+        let (s, c) = host.angle_rad.sin_cos();
+        let centre = host.position_m;
+        let mut load = HostLoad::default();
+        self.contacts(host, q, v, |ct| {
+            let (fn_, ft) = (ct.force.normal, ct.force.tangential);
+            let u = ct.upper;
+            match ct.lower {
+                None => {
+                    // Normal: gradient of the contact energy in delta = cos(theta) (P_y - eta).
+                    a[2 * u + 1] += fn_ * c;
+                    // Friction along the surface.
+                    a[2 * u] += ft * c;
+                    a[2 * u + 1] += ft * s;
+                    let f_host = [-ft * c, -fn_ * c - ft * s];
+                    load.add_force_at(centre, ct.surface_point, f_host);
+                    load.torque_n_m += fn_ * s * (ct.surface_point[1] - q[2 * u + 1]);
+                }
+                Some(b) => {
+                    a[2 * u] += ft;
+                    a[2 * u + 1] += fn_;
+                    a[2 * b] -= ft;
+                    a[2 * b + 1] -= fn_;
+                }
+            }
+        });
+        for (i, m) in self.layer_mass_kg.iter().enumerate() {
+            a[2 * i] = a[2 * i] / m + gravity_m_s2[0];
+            a[2 * i + 1] = a[2 * i + 1] / m + gravity_m_s2[1];
+        }
+        load
+    }
+
+    fn power(&mut self, host: &HostState, q: &[f64], v: &[f64]) -> FeedPower {
+        let mut p = FeedPower::default();
+        self.contacts(host, q, v, |ct| {
+            p.contact_w += ct.force.normal * ct.overlap_rate;
+            p.friction_w -= ct.force.tangential * ct.slip;
+        });
+        p
+    }
+
+    fn energy(&self, gravity_m_s2: [f64; 2], q: &[f64], v: &[f64]) -> f64 {
+        self.layer_mass_kg
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                let (x, y, vx, vy) = (q[2 * i], q[2 * i + 1], v[2 * i], v[2 * i + 1]);
+                0.5 * m * (vx * vx + vy * vy) - m * (gravity_m_s2[0] * x + gravity_m_s2[1] * y)
+            })
+            .sum()
+    }
+
+    fn mass_kg(&self) -> f64 {
+        self.layer_mass_kg.iter().sum()
+    }
+
+    fn fastest_period_s(&self, gravity_m_s2: [f64; 2]) -> Option<f64> {
+        let g = gravity_m_s2[0].hypot(gravity_m_s2[1]);
+        let mut best: Option<f64> = None;
+        for k in 0..self.columns_x_m.len() {
+            for j in 0..self.layers {
+                let m = self.layer_mass_kg[self.layer_index(k, j)];
+                let delta = self.static_overlap(self.weight_on(k, j, g).max(1e-9));
+                let stiffness = self.contact.normal.tangent_stiffness(delta);
+                if stiffness > 0.0 {
+                    let period = 2.0 * std::f64::consts::PI * (m / stiffness).sqrt();
+                    best = Some(best.map_or(period, |b: f64| b.min(period)));
+                }
+            }
+        }
+        best
+    }
+}

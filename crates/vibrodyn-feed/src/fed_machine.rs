@@ -1,0 +1,214 @@
+//! A machine with feeds on its bodies, as one second-order system for the integrators.
+
+use crate::{FeedModel, FeedPower, HostLoad, HostState};
+use vibrodyn_integrate::SecondOrderSystem;
+use vibrodyn_mbs::{Dynamics, Frame, Model, SimulationError};
+
+/// A feed attached to a host body, with the offset of its coordinates in the state vector.
+#[derive(Debug)]
+struct Attached {
+    feed: Box<dyn FeedModel>,
+    host: Frame,
+    offset: usize,
+}
+
+/// Power flows of a fed machine at one instant, W.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PowerReport {
+    /// Sum of the machine elements' non-conservative power (motors positive, dampers and drag
+    /// negative).
+    pub machine_nonconservative_w: f64,
+    /// Power delivered by the motors alone (elements named in [`FedMachine::set_motor_names`]).
+    pub motors_w: f64,
+    /// Power flows inside the feeds.
+    pub feed: FeedPower,
+    /// Mechanical energy of machine and feeds (kinetic, gravity, springs), J.
+    pub energy_j: f64,
+}
+
+/// The machine of a [`Model`] with feed models on its bodies. State: the machine's coordinates
+/// first, then each feed's. The machine block is dense (its mass matrix); every feed block has
+/// its own (diagonal) dynamics and acts on its host through the host's Jacobian.
+#[derive(Debug)]
+pub struct FedMachine<'a> {
+    model: &'a Model,
+    dynamics: Dynamics,
+    feeds: Vec<Attached>,
+    force: Vec<f64>,
+    motor_names: Vec<String>,
+    /// The last evaluation error (singular mass matrix), if any.
+    pub last_error: Option<SimulationError>,
+}
+
+impl<'a> FedMachine<'a> {
+    /// The machine of `model` without feed.
+    pub fn new(model: &'a Model) -> Self {
+        FedMachine {
+            model,
+            dynamics: Dynamics::new(model),
+            feeds: Vec::new(),
+            force: vec![0.0; model.dof()],
+            motor_names: Vec::new(),
+            last_error: None,
+        }
+    }
+
+    /// Puts `feed` on body `host`; fails with the body's name if it does not exist.
+    pub fn with_feed(mut self, host: &str, feed: Box<dyn FeedModel>) -> Result<Self, String> {
+        let index = self
+            .model
+            .body_index(host)
+            .ok_or_else(|| format!("feed `{}`: no body named `{host}`", feed.name()))?;
+        let offset = self.dof();
+        self.feeds.push(Attached {
+            feed,
+            host: Frame::Body(index),
+            offset,
+        });
+        Ok(self)
+    }
+
+    /// Names of the elements whose power counts as motor input in [`PowerReport::motors_w`].
+    pub fn set_motor_names(&mut self, names: Vec<String>) {
+        self.motor_names = names;
+    }
+
+    /// The machine model.
+    pub fn model(&self) -> &'a Model {
+        self.model
+    }
+
+    /// Number of machine coordinates (the feeds' follow).
+    pub fn machine_dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    /// The feeds and the offsets of their coordinates.
+    pub fn feeds(&self) -> impl Iterator<Item = (&dyn FeedModel, usize)> {
+        self.feeds.iter().map(|a| (a.feed.as_ref(), a.offset))
+    }
+
+    fn host_state(dynamics: &Dynamics, host: Frame) -> HostState {
+        let k = dynamics.kinematics().frame(host);
+        HostState {
+            position_m: k.r,
+            angle_rad: k.theta,
+            velocity_m_s: k.v,
+            angular_velocity_rad_s: k.omega,
+        }
+    }
+
+    /// Initial state: machine coordinates `q_machine`, `v_machine`, each feed at rest on its host
+    /// (its own static state, moving with the host's surface).
+    pub fn initial_state(&mut self, q_machine: &[f64], v_machine: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let (mut q, mut v) = (q_machine.to_vec(), v_machine.to_vec());
+        self.dynamics.update(self.model, 0.0, q_machine, v_machine);
+        let g = self.model.gravity();
+        for a in &self.feeds {
+            let host = Self::host_state(&self.dynamics, a.host);
+            let (qf, vf) = a.feed.initial_state(&host, g);
+            q.extend(qf);
+            v.extend(vf);
+        }
+        (q, v)
+    }
+
+    /// The force the machine passes to the ground at `(t, q, v)`, N.
+    pub fn ground_force(&mut self, t: f64, q: &[f64], v: &[f64]) -> [f64; 2] {
+        let n = self.model.dof();
+        self.dynamics.ground_force(self.model, t, &q[..n], &v[..n])
+    }
+
+    /// Power flows and energy at `(t, q, v)`.
+    pub fn power(&mut self, t: f64, q: &[f64], v: &[f64]) -> PowerReport {
+        let n = self.model.dof();
+        let (qm, vm) = (&q[..n], &v[..n]);
+        let energy = self.dynamics.energy(self.model, t, qm, vm);
+        let e = self.dynamics.eval(self.model, t, qm, vm);
+        let motors_w: f64 = self
+            .model
+            .elements()
+            .iter()
+            .filter(|el| self.motor_names.iter().any(|m| m == el.name()))
+            .map(|el| el.nonconservative_power(&e))
+            .sum();
+        let g = self.model.gravity();
+        let mut report = PowerReport {
+            machine_nonconservative_w: energy.nonconservative_power_w,
+            motors_w,
+            feed: FeedPower::default(),
+            energy_j: energy.mechanical_j(),
+        };
+        for a in &mut self.feeds {
+            let host = Self::host_state(&self.dynamics, a.host);
+            let m = a.feed.dof();
+            let (qf, vf) = (&q[a.offset..a.offset + m], &v[a.offset..a.offset + m]);
+            let p = a.feed.power(&host, qf, vf);
+            report.feed.contact_w += p.contact_w;
+            report.feed.friction_w += p.friction_w;
+            report.energy_j += a.feed.energy(g, qf, vf);
+        }
+        report
+    }
+
+    fn try_acceleration(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        a: &mut [f64],
+    ) -> Result<(), SimulationError> {
+        let n = self.model.dof();
+        let mut force = std::mem::take(&mut self.force);
+        self.dynamics
+            .generalized_force(self.model, t, &q[..n], &v[..n], &mut force);
+        let g = self.model.gravity();
+        for at in &mut self.feeds {
+            let host = Self::host_state(&self.dynamics, at.host);
+            let m = at.feed.dof();
+            let r = at.offset..at.offset + m;
+            let load: HostLoad =
+                at.feed
+                    .evaluate(t, &host, g, &q[r.clone()], &v[r.clone()], &mut a[r]);
+            let kin = self.dynamics.kinematics();
+            kin.add_point_force(at.host, [0.0, 0.0], load.force_n, &mut force);
+            kin.add_torque(at.host, load.torque_n_m, &mut force);
+        }
+        let result = self.dynamics.solve_mass(self.model, t, &mut force);
+        a[..n].copy_from_slice(&force);
+        self.force = force;
+        result
+    }
+}
+
+impl SecondOrderSystem for FedMachine<'_> {
+    fn dof(&self) -> usize {
+        self.model.dof() + self.feeds.iter().map(|a| a.feed.dof()).sum::<usize>()
+    }
+
+    fn acceleration(&mut self, t: f64, q: &[f64], v: &[f64], a_out: &mut [f64]) {
+        if let Err(e) = self.try_acceleration(t, q, v, a_out) {
+            a_out.iter_mut().for_each(|x| *x = f64::NAN);
+            self.last_error = Some(e);
+        }
+    }
+
+    fn coordinate_name(&self, i: usize) -> Option<String> {
+        let n = self.model.dof();
+        if i < n {
+            return self.model.coordinates().get(i).map(|c| c.name.clone());
+        }
+        self.feeds
+            .iter()
+            .find(|a| i >= a.offset && i < a.offset + a.feed.dof())
+            .map(|a| a.feed.coordinate_name(i - a.offset))
+    }
+
+    fn fastest_period(&self) -> Option<f64> {
+        let g = self.model.gravity();
+        self.feeds
+            .iter()
+            .filter_map(|a| a.feed.fastest_period_s(g))
+            .reduce(f64::min)
+    }
+}

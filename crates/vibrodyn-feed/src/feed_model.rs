@@ -1,0 +1,102 @@
+//! The interface between a feed and the body that carries it.
+
+/// Pose and velocity of the host body (its centre of mass), world frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HostState {
+    /// Position of the centre of mass, m.
+    pub position_m: [f64; 2],
+    /// Angle, rad.
+    pub angle_rad: f64,
+    /// Velocity of the centre of mass, m/s.
+    pub velocity_m_s: [f64; 2],
+    /// Angular velocity, rad/s.
+    pub angular_velocity_rad_s: f64,
+}
+
+impl HostState {
+    /// World position and velocity of the host point `local` (host frame, from the centre of mass).
+    pub fn point(&self, local: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+        let (s, c) = self.angle_rad.sin_cos();
+        let d = [c * local[0] - s * local[1], s * local[0] + c * local[1]];
+        let w = self.angular_velocity_rad_s;
+        (
+            [self.position_m[0] + d[0], self.position_m[1] + d[1]],
+            [
+                self.velocity_m_s[0] - w * d[1],
+                self.velocity_m_s[1] + w * d[0],
+            ],
+        )
+    }
+}
+
+/// What a feed exerts on its host: a world force at the centre of mass and a torque about it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HostLoad {
+    /// Force, N (world frame).
+    pub force_n: [f64; 2],
+    /// Torque about the host's centre of mass, N m.
+    pub torque_n_m: f64,
+}
+
+impl HostLoad {
+    /// Adds a world force `f` acting at world point `at`, for a host whose centre is `centre`.
+    pub fn add_force_at(&mut self, centre: [f64; 2], at: [f64; 2], f: [f64; 2]) {
+        self.force_n[0] += f[0];
+        self.force_n[1] += f[1];
+        self.torque_n_m += (at[0] - centre[0]) * f[1] - (at[1] - centre[1]) * f[0];
+    }
+}
+
+/// Power flows inside a feed, W (positive numbers are energy taken from the mechanical system).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FeedPower {
+    /// `sum F delta'` over the normal contacts: energy going into the contacts (their hysteresis
+    /// dissipates its cycle average; the rest is elastic and returns).
+    pub contact_w: f64,
+    /// `sum -T u` over the tangential contacts (`u` the slip velocity): friction dissipation.
+    pub friction_w: f64,
+}
+
+/// A feed model on a host body. Implementations must be deterministic and must not allocate in
+/// [`FeedModel::evaluate`], which runs at every right-hand-side evaluation.
+pub trait FeedModel: std::fmt::Debug + Send {
+    /// Unique name (coordinate names start with it).
+    fn name(&self) -> &str;
+
+    /// Number of coordinates of the feed.
+    fn dof(&self) -> usize;
+
+    /// Name of coordinate `i`.
+    fn coordinate_name(&self, i: usize) -> String;
+
+    /// Initial coordinates and velocities for a host at `host`, at rest on the surface under
+    /// gravity `gravity_m_s2` (the feed's own static state).
+    fn initial_state(&self, host: &HostState, gravity_m_s2: [f64; 2]) -> (Vec<f64>, Vec<f64>);
+
+    /// Writes the feed's accelerations into `a` and returns its load on the host.
+    fn evaluate(
+        &mut self,
+        t: f64,
+        host: &HostState,
+        gravity_m_s2: [f64; 2],
+        q: &[f64],
+        v: &[f64],
+        a: &mut [f64],
+    ) -> HostLoad;
+
+    /// Power flows at `(t, q, v)` (for energy and power balances).
+    fn power(&mut self, host: &HostState, q: &[f64], v: &[f64]) -> FeedPower;
+
+    /// Kinetic plus gravitational energy of the feed, J (contact energy is not a state function
+    /// with hysteretic laws and is left out).
+    fn energy(&self, gravity_m_s2: [f64; 2], q: &[f64], v: &[f64]) -> f64;
+
+    /// Total mass, kg.
+    fn mass_kg(&self) -> f64;
+
+    /// Shortest natural period of the feed's contacts near rest, s (for step-size hints).
+    fn fastest_period_s(&self, gravity_m_s2: [f64; 2]) -> Option<f64> {
+        let _ = gravity_m_s2;
+        None
+    }
+}
