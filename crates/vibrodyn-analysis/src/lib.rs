@@ -3,10 +3,18 @@
 //! prescribed speed, compared with the frequency response of the same description.
 #![warn(missing_docs)]
 
+mod accumulator;
 mod driven;
 mod fourier;
 mod linear_start;
+mod settings;
+mod steady_state;
 
+pub use accumulator::HarmonicAccumulator;
 pub use driven::{driven_steady_state, DrivenError, DrivenOptions, DrivenResponse};
 pub use fourier::first_harmonic;
 pub use linear_start::{linear_start, LinearStart};
+pub use settings::{linear_normal_amplitude, Settings, SettingsError};
+pub use steady_state::{
+    run_point, steady_state, PowerAverages, SteadyState, SteadyStateError, SteadyStateOptions,
+};

@@ -18,6 +18,42 @@ pub struct Cli {
 pub enum Command {
     /// Linear frequency response: amplitudes, phases and the force sent to the foundation.
     Harmonic(HarmonicArgs),
+    /// One steady state in the time domain (motors driving, feed on the trough).
+    Run(RunArgs),
+}
+
+/// Arguments of `vibrodyn run`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// Machine description (TOML).
+    pub model: PathBuf,
+    /// Supply (synchronous) speed of the motors, rad/s (default: the description's).
+    #[arg(long)]
+    pub synchronous_speed: Option<f64>,
+    /// Feed mass, kg (default: the description's).
+    #[arg(long)]
+    pub feed_mass: Option<f64>,
+    /// Throw coefficient K to aim at (sets the eccentricity from the linear response).
+    #[arg(long = "K")]
+    pub throw: Option<f64>,
+    /// Eccentricity of the rotors, m (ignored with --K).
+    #[arg(long)]
+    pub eccentricity: Option<f64>,
+    /// Integration scheme, e.g. `rk4:step_s=2.5e-5` or `dopri5:rtol=1e-6`.
+    #[arg(long, default_value = "rk4:step_s=2.5e-5")]
+    pub scheme: String,
+    /// Largest simulated time, s.
+    #[arg(long, default_value_t = 40.0)]
+    pub max_time: f64,
+    /// Smallest simulated time before the state may count as steady, s.
+    #[arg(long, default_value_t = 2.0)]
+    pub min_time: f64,
+    /// Relative change between consecutive windows that counts as steady.
+    #[arg(long, default_value_t = 2e-3)]
+    pub tolerance: f64,
+    /// JSON file for the result.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
 }
 
 /// Arguments of `vibrodyn harmonic`.

@@ -11,6 +11,20 @@ pub enum CliError {
     /// The machine could not be linearized.
     #[error(transparent)]
     Analysis(#[from] vibrodyn_mbs::AnalysisError),
+    /// The settings of a run are invalid.
+    #[error(transparent)]
+    Settings(#[from] vibrodyn_analysis::SettingsError),
+    /// The time-domain run failed.
+    #[error(transparent)]
+    SteadyState(#[from] vibrodyn_analysis::SteadyStateError),
+    /// A command-line value breaks a rule.
+    #[error("--{flag}: {rule}")]
+    Argument {
+        /// The flag.
+        flag: &'static str,
+        /// The rule.
+        rule: String,
+    },
     /// The frequency response failed.
     #[error(transparent)]
     Harmonic(#[from] vibrodyn_harmonic::HarmonicError),

@@ -271,6 +271,16 @@ impl FeedModel for LayeredColumns {
         self.layer_mass_kg.iter().sum()
     }
 
+    fn centre_of_mass(&self, q: &[f64]) -> Option<[f64; 2]> {
+        let m: f64 = self.mass_kg();
+        let mut c = [0.0; 2];
+        for (i, mi) in self.layer_mass_kg.iter().enumerate() {
+            c[0] += mi * q[2 * i];
+            c[1] += mi * q[2 * i + 1];
+        }
+        Some([c[0] / m, c[1] / m])
+    }
+
     fn fastest_period_s(&self, gravity_m_s2: [f64; 2]) -> Option<f64> {
         let g = gravity_m_s2[0].hypot(gravity_m_s2[1]);
         let mut best: Option<f64> = None;

@@ -26,6 +26,21 @@ pub struct PowerReport {
     pub energy_j: f64,
 }
 
+/// One sample of a fed machine (see [`FedMachine::probe`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Probe {
+    /// Power flows and energy.
+    pub power: PowerReport,
+    /// Force passed to the ground, N.
+    pub ground_force_n: [f64; 2],
+    /// Pose and velocity of the probed body.
+    pub body: HostState,
+    /// Load on its host and centre of mass of each feed (the first four).
+    pub feeds: [(HostLoad, Option<[f64; 2]>); 4],
+    /// Number of valid entries of `feeds`.
+    pub feed_count: usize,
+}
+
 /// The machine of a [`Model`] with feed models on its bodies. State: the machine's coordinates
 /// first, then each feed's. The machine block is dense (its mass matrix); every feed block has
 /// its own (diagonal) dynamics and acts on its host through the host's Jacobian.
@@ -119,6 +134,73 @@ impl<'a> FedMachine<'a> {
         self.dynamics.ground_force(self.model, t, &q[..n], &v[..n])
     }
 
+    /// The loads of the feeds on their hosts at `(t, q, v)` (one per feed, in attachment order),
+    /// and each feed's centre of mass.
+    pub fn feed_loads(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        scratch: &mut Vec<f64>,
+    ) -> Vec<(HostLoad, Option<[f64; 2]>)> {
+        let n = self.model.dof();
+        self.dynamics.update(self.model, t, &q[..n], &v[..n]);
+        let g = self.model.gravity();
+        let mut out = Vec::with_capacity(self.feeds.len());
+        for a in &mut self.feeds {
+            let host = Self::host_state(&self.dynamics, a.host);
+            let m = a.feed.dof();
+            scratch.resize(m, 0.0);
+            let r = a.offset..a.offset + m;
+            let load = a
+                .feed
+                .evaluate(t, &host, g, &q[r.clone()], &v[r.clone()], scratch);
+            out.push((load, a.feed.centre_of_mass(&q[r])));
+        }
+        out
+    }
+
+    /// Everything an analysis samples at `(t, q, v)` with one kinematics update: the power
+    /// report, the ground force, the pose and velocity of body `body`, and each feed's load on its
+    /// host and centre of mass.
+    pub fn probe(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        body: usize,
+        scratch: &mut Vec<f64>,
+    ) -> Probe {
+        let power = self.power(t, q, v);
+        let n = self.model.dof();
+        let ground_force_n = self.dynamics.ground_force(self.model, t, &q[..n], &v[..n]);
+        let body_state = Self::host_state(&self.dynamics, Frame::Body(body));
+        let g = self.model.gravity();
+        let mut feeds = [(HostLoad::default(), None); 4];
+        for (k, a) in self.feeds.iter_mut().enumerate().take(4) {
+            let host = Self::host_state(&self.dynamics, a.host);
+            let m = a.feed.dof();
+            scratch.resize(m, 0.0);
+            let r = a.offset..a.offset + m;
+            let load = a
+                .feed
+                .evaluate(t, &host, g, &q[r.clone()], &v[r.clone()], scratch);
+            feeds[k] = (load, a.feed.centre_of_mass(&q[r]));
+        }
+        Probe {
+            power,
+            ground_force_n,
+            body: body_state,
+            feeds,
+            feed_count: self.feeds.len().min(4),
+        }
+    }
+
+    /// Total mass of the feeds, kg.
+    pub fn feed_mass_kg(&self) -> f64 {
+        self.feeds.iter().map(|a| a.feed.mass_kg()).sum()
+    }
+
     /// Power flows and energy at `(t, q, v)`.
     pub fn power(&mut self, t: f64, q: &[f64], v: &[f64]) -> PowerReport {
         let n = self.model.dof();
@@ -190,6 +272,17 @@ impl SecondOrderSystem for FedMachine<'_> {
         if let Err(e) = self.try_acceleration(t, q, v, a_out) {
             a_out.iter_mut().for_each(|x| *x = f64::NAN);
             self.last_error = Some(e);
+        }
+    }
+
+    fn accept_step(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        let n = self.model.dof();
+        self.dynamics.update(self.model, t, &q[..n], &v[..n]);
+        for a in &mut self.feeds {
+            let host = Self::host_state(&self.dynamics, a.host);
+            let m = a.feed.dof();
+            let r = a.offset..a.offset + m;
+            a.feed.accept_step(&host, &q[r.clone()], &v[r]);
         }
     }
 

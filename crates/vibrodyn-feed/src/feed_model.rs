@@ -87,12 +87,25 @@ pub trait FeedModel: std::fmt::Debug + Send {
     /// Power flows at `(t, q, v)` (for energy and power balances).
     fn power(&mut self, host: &HostState, q: &[f64], v: &[f64]) -> FeedPower;
 
+    /// Called once after every accepted integration step with the host's state and the feed's
+    /// accepted coordinates, for feeds with history (tangential contact springs) to commit it.
+    /// Default: nothing.
+    fn accept_step(&mut self, host: &HostState, q: &[f64], v: &[f64]) {
+        let _ = (host, q, v);
+    }
+
     /// Kinetic plus gravitational energy of the feed, J (contact energy is not a state function
     /// with hysteretic laws and is left out).
     fn energy(&self, gravity_m_s2: [f64; 2], q: &[f64], v: &[f64]) -> f64;
 
     /// Total mass, kg.
     fn mass_kg(&self) -> f64;
+
+    /// Centre of mass of the feed, m (world), if the model has positions.
+    fn centre_of_mass(&self, q: &[f64]) -> Option<[f64; 2]> {
+        let _ = q;
+        None
+    }
 
     /// Shortest natural period of the feed's contacts near rest, s (for step-size hints).
     fn fastest_period_s(&self, gravity_m_s2: [f64; 2]) -> Option<f64> {

@@ -17,5 +17,5 @@ mod feed_model;
 
 pub use build::{build_machine, FeedError};
 pub use columns::LayeredColumns;
-pub use fed_machine::{FedMachine, PowerReport};
+pub use fed_machine::{FedMachine, PowerReport, Probe};
 pub use feed_model::{FeedModel, FeedPower, HostLoad, HostState};

@@ -388,6 +388,7 @@ impl Work {
             ctx.stats.steps += 1;
             self.check_after_step(system, t_b, |p| fixed_step_hint(name, h, p, explicit))?;
             let (q, v) = self.y.split_at(n);
+            system.accept_step(t_b, q, v);
             if let Some(ev) = ctx.events.as_mut() {
                 ev.evaluate(t_b, q, v, &mut self.g1);
                 self.pending.clear();
@@ -498,6 +499,10 @@ impl Work {
             let t_a = t;
             let t_b = if last { ctx.t_end } else { t + h_try };
             self.check_after_step(system, t_b, |p| adaptive_hint(h_try, p))?;
+            {
+                let (q, v) = self.y.split_at(n);
+                system.accept_step(t_b, q, v);
+            }
             let dp = &*dp;
 
             // Locate events on the dense output.

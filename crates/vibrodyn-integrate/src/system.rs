@@ -42,6 +42,14 @@ pub trait SecondOrderSystem {
         Ok(())
     }
 
+    /// Called once after every accepted step, with the accepted time and state
+    /// (after the divergence and [`check_state`](Self::check_state) checks
+    /// passed; never for rejected attempts or stages), for systems with history
+    /// such as tangential contact springs. Default: nothing.
+    fn accept_step(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        let _ = (t, q, v);
+    }
+
     /// Shortest natural period of the system in seconds, if known (e.g.
     /// `2 pi sqrt(m_min / k_max)` for contacts). Quoted in divergence hints.
     fn fastest_period(&self) -> Option<f64> {

@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 mod harmonic;
+mod run;
 
 use crate::cli::{Cli, Command};
 use crate::error::CliError;
@@ -9,5 +10,16 @@ use crate::error::CliError;
 pub fn run(args: Cli) -> Result<(), CliError> {
     match args.command {
         Command::Harmonic(a) => harmonic::run(&a),
+        Command::Run(a) => run::run(&a),
     }
+}
+
+/// Writes `bytes` to `path` through a temporary file and a rename, so an interrupted run never
+/// leaves a partial file.
+pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> Result<(), CliError> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".partial");
+    let tmp = std::path::PathBuf::from(tmp);
+    std::fs::write(&tmp, bytes).map_err(|e| CliError::output(path, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| CliError::output(path, e))
 }

@@ -1,5 +1,6 @@
 //! Integration test suite for vibrodyn-integrate (one binary to keep builds lean).
 
+mod accept_step;
 mod common;
 mod config;
 mod convergence;

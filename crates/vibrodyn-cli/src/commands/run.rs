@@ -1,0 +1,123 @@
+//! `vibrodyn run`: one steady state in the time domain, as a table and JSON.
+
+use crate::cli::RunArgs;
+use crate::error::CliError;
+use vibrodyn_analysis::{steady_state, Settings, SteadyState, SteadyStateOptions};
+use vibrodyn_description::MachineDescription;
+
+/// Runs the command.
+pub fn run(args: &RunArgs) -> Result<(), CliError> {
+    if !(args.max_time.is_finite() && args.max_time > 0.0) {
+        return Err(CliError::Argument {
+            flag: "max-time",
+            rule: format!("must be positive (got {})", args.max_time),
+        });
+    }
+    if !(args.min_time.is_finite() && args.min_time >= 0.0 && args.min_time <= args.max_time) {
+        return Err(CliError::Argument {
+            flag: "min-time",
+            rule: format!("must be between 0 and --max-time (got {})", args.min_time),
+        });
+    }
+    if !(args.tolerance.is_finite() && args.tolerance > 0.0) {
+        return Err(CliError::Argument {
+            flag: "tolerance",
+            rule: format!("must be positive (got {})", args.tolerance),
+        });
+    }
+    let machine = MachineDescription::from_path(&args.model)?;
+    let settings = Settings {
+        synchronous_speed_rad_s: args.synchronous_speed,
+        feed_mass_kg: args.feed_mass,
+        eccentricity_m: args.eccentricity,
+        throw: args.throw,
+    };
+    let machine = settings.apply(&machine)?;
+    let options = SteadyStateOptions {
+        scheme: args.scheme.clone(),
+        max_s: args.max_time,
+        settle_min_s: args.min_time,
+        tolerance: args.tolerance,
+        ..Default::default()
+    };
+    let result = steady_state(&machine, &options)?;
+    print!("{}", table(&machine, &result));
+    if let Some(path) = &args.json {
+        let json = serde_json::json!({ "machine": machine.machine.name, "settings": settings, "steady_state": result });
+        let text = serde_json::to_string_pretty(&json).map_err(|e| CliError::output(path, e))?;
+        crate::commands::write_atomically(path, text.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// The result as an aligned text table.
+pub fn table(machine: &MachineDescription, r: &SteadyState) -> String {
+    let mut rows: Vec<(String, String)> = vec![
+        ("machine".into(), machine.machine.name.clone()),
+        (
+            "converged".into(),
+            format!(
+                "{} ({} windows, {:.2} s simulated)",
+                r.converged, r.windows, r.simulated_s
+            ),
+        ),
+        (
+            "rotor speed [rad/s]".into(),
+            format!("{:.4}", r.omega_rad_s),
+        ),
+    ];
+    if let Some(s) = r.slip_rad_s {
+        rows.push(("slip [rad/s]".into(), format!("{s:.4}")));
+    }
+    rows.extend([
+        (
+            "foundation force (1st harmonic, peak) [N]".into(),
+            format!("{:.2}", r.foundation_force_n),
+        ),
+        (
+            "  along / across the vibration [N]".into(),
+            format!(
+                "{:.2} / {:.2}",
+                r.foundation_force_along_n, r.foundation_force_across_n
+            ),
+        ),
+        (
+            "  largest deviation from mean [N]".into(),
+            format!("{:.2}", r.foundation_force_max_n),
+        ),
+        (
+            "vibration direction [deg]".into(),
+            format!("{:.2}", r.vibration_direction_rad.to_degrees()),
+        ),
+        (
+            "trough amplitude along / normal [mm]".into(),
+            format!(
+                "{:.4} / {:.4}",
+                1e3 * r.trough_amplitude_along_m,
+                1e3 * r.trough_amplitude_normal_m
+            ),
+        ),
+        ("throw K".into(), format!("{:.4}", r.throw)),
+    ]);
+    if let Some(v) = r.transport_velocity_m_s {
+        rows.push(("transport velocity [m/s]".into(), format!("{v:.4}")));
+    }
+    if let Some(p) = r.impact_phase_rad {
+        rows.push((
+            "impact phase after top [deg]".into(),
+            format!("{:.1} ({} impacts)", p.to_degrees(), r.impacts),
+        ));
+    }
+    let p = r.power;
+    rows.push((
+        "power: motors = dampers + contacts + friction + dE/dt [W]".into(),
+        format!(
+            "{:.1} = {:.1} + {:.1} + {:.1} + {:.2}",
+            p.motors_w, p.dampers_w, p.contacts_w, p.friction_w, p.energy_rate_w
+        ),
+    ));
+    let width = rows.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
+    rows.iter()
+        .map(|(k, v)| format!("{k:<width$}  {v}\n"))
+        .collect()
+}
