@@ -14,6 +14,9 @@ usage:
       (default system two_mass, repeats 5); --plot also writes FILE_rhs_evals.png
   vibrodyn-bench energy [--plot FILE.png] [--out FILE.csv]
       long-run energy error of symplectic Euler, velocity Verlet and RK4 on a Kepler orbit
+  vibrodyn-bench feeder [--model FILE.toml] [--repeats N]
+      simulated seconds per wall second of the loaded feeder on one core, against the machine
+      without feed, and the wall time of one steady state
   vibrodyn-bench --help";
 
 /// A parsed command line.
@@ -35,6 +38,13 @@ pub enum Command {
         /// Figure path (error vs wall time; `_rhs_evals` variant next to it).
         plot: Option<PathBuf>,
         /// Timed runs per point (the median is reported).
+        repeats: usize,
+    },
+    /// The loaded feeder's speed.
+    Feeder {
+        /// Machine description.
+        model: PathBuf,
+        /// Timings per figure (the median is reported).
         repeats: usize,
     },
     /// The energy study.
@@ -120,8 +130,20 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
             }
             Ok(Command::Energy { plot, out })
         }
+        "feeder" => {
+            let (mut model, mut n) = (crate::feeder::default_feeder_path(), 3);
+            let mut it = rest.iter();
+            while let Some(flag) = it.next() {
+                match flag.as_str() {
+                    "--model" => model = path(flag, value(flag, &mut it)?)?,
+                    "--repeats" => n = repeats(flag, value(flag, &mut it)?)?,
+                    other => return Err(format!("unknown option `{other}` for `feeder`")),
+                }
+            }
+            Ok(Command::Feeder { model, repeats: n })
+        }
         other => Err(format!(
-            "unknown command `{other}` (known: ratios, work-precision, energy)"
+            "unknown command `{other}` (known: ratios, work-precision, energy, feeder)"
         )),
     }
 }

@@ -19,6 +19,7 @@
 
 pub mod cli;
 pub mod energy;
+pub mod feeder;
 pub mod harmonic;
 pub mod ratios;
 pub mod timing;

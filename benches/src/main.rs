@@ -4,7 +4,7 @@
 
 use std::process::ExitCode;
 use vibrodyn_benches::cli::{parse, Command, USAGE};
-use vibrodyn_benches::{energy, ratios, work_precision};
+use vibrodyn_benches::{energy, feeder, ratios, work_precision};
 
 fn run(command: Command) -> Result<(), String> {
     match command {
@@ -37,6 +37,7 @@ fn run(command: Command) -> Result<(), String> {
                 );
             }
         }
+        Command::Feeder { model, repeats } => print!("{}", feeder::report(&model, repeats)?),
         Command::Energy { plot, out } => {
             print!("{}", energy::study(plot.as_deref(), out.as_deref())?)
         }

@@ -71,6 +71,21 @@ pub fn measure<T>(samples: usize, min_sample_s: f64, mut f: impl FnMut() -> T) -
     }
 }
 
+/// Runs the fallible workload `f` `repeats` times (at least once) and returns the median wall
+/// time of one run, s; the first error stops it.
+pub fn median_seconds(
+    repeats: usize,
+    mut f: impl FnMut() -> Result<(), String>,
+) -> Result<f64, String> {
+    let mut times = Vec::with_capacity(repeats.max(1));
+    for _ in 0..repeats.max(1) {
+        let start = Instant::now();
+        f()?;
+        times.push(start.elapsed().as_secs_f64());
+    }
+    Ok(median(&mut times))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

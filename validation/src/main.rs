@@ -8,6 +8,7 @@
 //! its figures, CSV data and a Markdown section; the numbers in the Markdown are computed in the
 //! same run, never typed in.
 
+mod feeder;
 mod fig4;
 mod fig5;
 mod report;
@@ -22,11 +23,18 @@ fn main() -> ExitCode {
     let examples = root.join("../examples");
     let studies: Vec<String> = std::env::args().skip(1).collect();
     let wanted = |name: &str| studies.is_empty() || studies.iter().any(|s| s == name || s == "all");
-    if let Some(bad) = studies
-        .iter()
-        .find(|s| !["all", "fig4", "fig5", "work_precision"].contains(&s.as_str()))
-    {
-        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, work_precision, all)");
+    if let Some(bad) = studies.iter().find(|s| {
+        ![
+            "all",
+            "fig4",
+            "fig5",
+            "feeder",
+            "feeder_quick",
+            "work_precision",
+        ]
+        .contains(&s.as_str())
+    }) {
+        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, feeder, feeder_quick, work_precision, all)");
         return ExitCode::from(2);
     }
     if let Err(e) = std::fs::create_dir_all(&out) {
@@ -48,6 +56,22 @@ fn main() -> ExitCode {
             Err(e) => {
                 eprintln!("error: fig5 study failed: {e}");
                 return ExitCode::FAILURE;
+            }
+        }
+    }
+    for (name, full) in [("feeder", true), ("feeder_quick", false)] {
+        let selected = if full {
+            wanted(name)
+        } else {
+            studies.iter().any(|s| s == name)
+        };
+        if selected {
+            match feeder::run(&examples, &out, full) {
+                Ok(summary) => println!("{summary}"),
+                Err(e) => {
+                    eprintln!("error: feeder study failed: {e}");
+                    return ExitCode::FAILURE;
+                }
             }
         }
     }

@@ -9,6 +9,7 @@ mod fourier;
 mod linear_start;
 mod settings;
 mod steady_state;
+mod tune;
 
 pub use accumulator::HarmonicAccumulator;
 pub use driven::{driven_steady_state, DrivenError, DrivenOptions, DrivenResponse};
@@ -17,4 +18,9 @@ pub use linear_start::{linear_start, LinearStart};
 pub use settings::{linear_normal_amplitude, Settings, SettingsError};
 pub use steady_state::{
     run_point, steady_state, PowerAverages, SteadyState, SteadyStateError, SteadyStateOptions,
+    TimeSeries,
+};
+pub use tune::{
+    frahm_estimates, tune, FrahmEstimates, TuneError, TunePoint, TuneResult, TuneStage,
+    TUNE_SCAN_POINTS,
 };

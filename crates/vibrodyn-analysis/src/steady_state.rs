@@ -17,7 +17,7 @@ use std::f64::consts::PI;
 use std::ops::ControlFlow;
 use vibrodyn_description::{CoordinateSource, ExcitationFrequencyDescription, MachineDescription};
 use vibrodyn_feed::{build_machine, FedMachine};
-use vibrodyn_integrate::{integrate, Scheme, State};
+use vibrodyn_integrate::{integrate, Scheme, SecondOrderSystem, State};
 use vibrodyn_mbs::Model;
 
 /// A time and a point, (s, m).
@@ -40,6 +40,14 @@ pub struct SteadyStateOptions {
     /// Frequency of the linear starting state, rad/s (default: the first motor's synchronous
     /// speed).
     pub start_omega_rad_s: Option<f64>,
+    /// After the steady state, record this many more excitation periods of the whole state
+    /// (0: none).
+    pub record_periods: usize,
+    /// Record every n-th step.
+    pub record_every: usize,
+    /// Sample the measured signals every n-th step (the probe costs about as much as a
+    /// right-hand side; impacts last tens of steps, so 4 loses nothing measurable).
+    pub sample_every: usize,
 }
 
 impl Default for SteadyStateOptions {
@@ -51,6 +59,9 @@ impl Default for SteadyStateOptions {
             max_s: 40.0,
             tolerance: 2e-3,
             start_omega_rad_s: None,
+            record_periods: 0,
+            record_every: 10,
+            sample_every: 4,
         }
     }
 }
@@ -111,6 +122,22 @@ pub struct SteadyState {
     pub converged: bool,
     /// Per window: end time (s), foundation force (N), trough normal amplitude (m).
     pub history: Vec<(f64, f64, f64)>,
+    /// The recorded time series (see [`SteadyStateOptions::record_periods`]).
+    #[serde(skip)]
+    pub series: Option<TimeSeries>,
+}
+
+/// States recorded after the steady state.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TimeSeries {
+    /// Coordinate names (machine, then feeds).
+    pub names: Vec<String>,
+    /// Times, s.
+    pub t_s: Vec<f64>,
+    /// The coordinates at each time.
+    pub q: Vec<Vec<f64>>,
+    /// World position of the trough's centre of mass at each time, m.
+    pub trough_m: Vec<[f64; 2]>,
 }
 
 /// Why a steady state could not be computed.
@@ -357,6 +384,7 @@ pub fn steady_state(
             windows: history.len() + 1,
             converged: false,
             history: Vec::new(),
+            series: None,
         };
         let changed = |a: f64, b: f64| {
             (a - b).abs() > options.tolerance * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
@@ -372,9 +400,45 @@ pub fn steady_state(
         history.push((t, force, normal));
         omega_ref = omega;
         if (steady_windows >= 1 && t >= options.settle_min_s) || t >= options.max_s {
+            let series = if options.record_periods > 0 {
+                let span = options.record_periods as f64 * 2.0 * PI / omega;
+                let mut series = TimeSeries {
+                    names: (0..system.dof())
+                        .map(|i| system.coordinate_name(i).unwrap_or_default())
+                        .collect(),
+                    ..Default::default()
+                };
+                let mut k = 0usize;
+                let every = options.record_every.max(1);
+                integrate(
+                    &mut system,
+                    &scheme,
+                    t,
+                    t + span,
+                    &mut state,
+                    &mut |ts: f64, q: &[f64], v: &[f64]| {
+                        if k.is_multiple_of(every) {
+                            let p = probe.probe(ts, q, v, trough, &mut scratch);
+                            series.t_s.push(ts);
+                            series.q.push(q.to_vec());
+                            series.trough_m.push(p.body.position_m);
+                        }
+                        k += 1;
+                        ControlFlow::Continue(())
+                    },
+                )
+                .map_err(|e| SteadyStateError::Integration {
+                    t_s: t,
+                    message: e.to_string(),
+                })?;
+                Some(series)
+            } else {
+                None
+            };
             return Ok(SteadyState {
                 converged: steady_windows >= 1,
                 history,
+                series,
                 ..result
             });
         }

@@ -23,6 +23,10 @@ pub struct BodyKinematics {
     pub r: [f64; 2],
     /// Angle, rad.
     pub theta: f64,
+    /// `sin(theta)`, cached (every force element rotates body points by it).
+    pub sin_theta: f64,
+    /// `cos(theta)`, cached.
+    pub cos_theta: f64,
     /// Velocity of the centre of mass, m/s.
     pub v: [f64; 2],
     /// Angular velocity, rad/s.
@@ -44,6 +48,8 @@ impl BodyKinematics {
         BodyKinematics {
             r: [0.0; 2],
             theta: 0.0,
+            sin_theta: 0.0,
+            cos_theta: 1.0,
             v: [0.0; 2],
             omega: 0.0,
             a_bias: [0.0; 2],
@@ -71,10 +77,9 @@ pub(crate) fn perp(a: [f64; 2]) -> [f64; 2] {
     [-a[1], a[0]]
 }
 
-/// `R(theta) a`.
+/// `R(theta) a` with `sin(theta)`, `cos(theta)` given.
 #[inline]
-pub(crate) fn rotate(theta: f64, a: [f64; 2]) -> [f64; 2] {
-    let (s, c) = theta.sin_cos();
+pub(crate) fn rotate_sc(s: f64, c: f64, a: [f64; 2]) -> [f64; 2] {
     [c * a[0] - s * a[1], s * a[0] + c * a[1]]
 }
 
@@ -148,13 +153,16 @@ impl Kinematics {
             let w_c = w_p + dpsi;
             let al_c = parent.alpha_bias + ddpsi;
             let ap_u = [joint.parent_point[0] + u[0], joint.parent_point[1] + u[1]];
-            let w1 = rotate(parent.theta, ap_u);
-            let w2 = rotate(th_c, joint.child_point);
-            let rdu = rotate(parent.theta, du);
-            let rddu = rotate(parent.theta, ddu);
+            let (sp, cp) = (parent.sin_theta, parent.cos_theta);
+            let (sc, cc) = th_c.sin_cos();
+            let w1 = rotate_sc(sp, cp, ap_u);
+            let w2 = rotate_sc(sc, cc, joint.child_point);
+            let rdu = rotate_sc(sp, cp, du);
+            let rddu = rotate_sc(sp, cp, ddu);
             let (pw1, pw2, prdu) = (perp(w1), perp(w2), perp(rdu));
-            let (sp, cp) = parent.theta.sin_cos();
             child.theta = th_c;
+            child.sin_theta = sc;
+            child.cos_theta = cc;
             child.omega = w_c;
             child.alpha_bias = al_c;
             for k in 0..2 {
@@ -184,21 +192,21 @@ impl Kinematics {
     /// World position of the point `local` (body frame) of `frame`.
     pub fn point_position(&self, frame: Frame, local: [f64; 2]) -> [f64; 2] {
         let b = self.frame(frame);
-        let s = rotate(b.theta, local);
+        let s = rotate_sc(b.sin_theta, b.cos_theta, local);
         [b.r[0] + s[0], b.r[1] + s[1]]
     }
 
     /// World velocity of the point `local` of `frame`.
     pub fn point_velocity(&self, frame: Frame, local: [f64; 2]) -> [f64; 2] {
         let b = self.frame(frame);
-        let s = perp(rotate(b.theta, local));
+        let s = perp(rotate_sc(b.sin_theta, b.cos_theta, local));
         [b.v[0] + b.omega * s[0], b.v[1] + b.omega * s[1]]
     }
 
     /// Bias acceleration (`q'' = 0`) of the point `local` of `frame`.
     pub fn point_bias_acceleration(&self, frame: Frame, local: [f64; 2]) -> [f64; 2] {
         let b = self.frame(frame);
-        let s = rotate(b.theta, local);
+        let s = rotate_sc(b.sin_theta, b.cos_theta, local);
         let ps = perp(s);
         [
             b.a_bias[0] + b.alpha_bias * ps[0] - b.omega * b.omega * s[0],
@@ -219,7 +227,7 @@ impl Kinematics {
             return;
         }
         let b = self.frame(frame);
-        let ps = perp(rotate(b.theta, local));
+        let ps = perp(rotate_sc(b.sin_theta, b.cos_theta, local));
         let moment = ps[0] * d[0] + ps[1] * d[1];
         for (i, o) in out.iter_mut().enumerate() {
             *o += scale * (d[0] * b.jx[i] + d[1] * b.jy[i] + moment * b.jth[i]);

@@ -1,0 +1,83 @@
+//! The loaded feeder's speed: simulated seconds per wall second on one core, against the same
+//! machine without feed run in the same process, and the cost of one steady state.
+
+use crate::timing::median_seconds;
+use std::path::{Path, PathBuf};
+use vibrodyn_analysis::{linear_start, steady_state, SteadyStateOptions};
+use vibrodyn_description::MachineDescription;
+use vibrodyn_feed::{build_machine, FedMachine};
+use vibrodyn_integrate::{integrate, NoObserver, Scheme, State};
+
+/// `examples/feeder_frahm.toml` of this workspace.
+pub fn default_feeder_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/feeder_frahm.toml")
+}
+
+/// Integrates `machine` for `seconds` of simulated time from its linear start with `scheme`.
+fn integrate_plain(
+    machine: &MachineDescription,
+    scheme: &Scheme,
+    seconds: f64,
+) -> Result<(), String> {
+    let (model, columns) = build_machine(machine).map_err(|e| e.to_string())?;
+    let start = linear_start(machine, 106.0).map_err(|e| e.to_string())?;
+    let (qm, vm) = start.state_for(&model, 0.0);
+    let mut system = FedMachine::new(&model);
+    for (host, c) in columns {
+        system = system.with_feed(&host, Box::new(c))?;
+    }
+    let (q, v) = system.initial_state(&qm, &vm);
+    let mut state = State::new(q, v);
+    integrate(
+        &mut system,
+        scheme,
+        0.0,
+        seconds,
+        &mut state,
+        &mut NoObserver,
+    )
+    .map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// The report: speed with and without feed at two steps, and one steady state.
+pub fn report(path: &Path, repeats: usize) -> Result<String, String> {
+    let machine = MachineDescription::from_path(path).map_err(|e| e.to_string())?;
+    let mut bare = machine.clone();
+    bare.feeds.clear();
+    let seconds = 1.0;
+    let mut out = format!(
+        "feeder speed on one core ({}; {seconds} s simulated per timing, median of {repeats})\n",
+        path.display()
+    );
+    out.push_str("scheme                    | no feed [sim s / wall s] | 5 x 4 columns [sim s / wall s] | cost ratio\n");
+    for text in [
+        "rk4:step_s=2.5e-5",
+        "rk4:step_s=1.25e-5",
+        "dopri5:rtol=1e-6,atol=1e-9",
+    ] {
+        let scheme: Scheme = text.parse().map_err(|e| format!("{text}: {e}"))?;
+        let t_bare = median_seconds(repeats, || integrate_plain(&bare, &scheme, seconds))?;
+        let t_fed = median_seconds(repeats, || integrate_plain(&machine, &scheme, seconds))?;
+        out.push_str(&format!(
+            "{text:<25} | {:>24.1} | {:>30.1} | {:>10.2}\n",
+            seconds / t_bare,
+            seconds / t_fed,
+            t_fed / t_bare
+        ));
+    }
+    let options = SteadyStateOptions::default();
+    let mut simulated = 0.0;
+    let t_point = median_seconds(repeats.min(3), || {
+        simulated = steady_state(&machine, &options)
+            .map_err(|e| e.to_string())?
+            .simulated_s;
+        Ok(())
+    })?;
+    out.push_str(&format!(
+        "one steady state ({}): {t_point:.2} s wall for {simulated:.2} s simulated ({:.1} sim s / wall s with the measurements)\n",
+        options.scheme,
+        simulated / t_point
+    ));
+    Ok(out)
+}
