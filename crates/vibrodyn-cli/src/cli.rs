@@ -20,6 +20,210 @@ pub enum Command {
     Harmonic(HarmonicArgs),
     /// One steady state in the time domain (motors driving, feed on the trough).
     Run(RunArgs),
+    /// Steady states over a grid of supply speeds, throws, feed masses and eccentricities, in
+    /// parallel, resumable and shardable, one CSV row per point.
+    Sweep(SweepArgs),
+    /// The supply speed that minimises the foundation force (scan + golden section).
+    Tune(TuneArgs),
+    /// Joins the shard files of a sweep (`--shard i/n`) into one sorted CSV.
+    Merge(MergeArgs),
+}
+
+/// How the steady state of every point is sought (shared by `sweep` and `tune`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct SteadyArgs {
+    /// Integration scheme, e.g. `rk4:step_s=2.5e-5` or `dopri5:rtol=1e-6`.
+    #[arg(long, default_value = "rk4:step_s=2.5e-5")]
+    pub scheme: String,
+    /// Largest simulated time of one point, s.
+    #[arg(long, default_value_t = 40.0, allow_negative_numbers = true)]
+    pub max_time: f64,
+    /// Smallest simulated time before a point may count as steady, s.
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    pub min_time: f64,
+    /// Relative change between consecutive windows that counts as steady.
+    #[arg(long, default_value_t = 2e-3, allow_negative_numbers = true)]
+    pub tolerance: f64,
+}
+
+/// Arguments of `vibrodyn sweep`.
+#[derive(Debug, clap::Args)]
+pub struct SweepArgs {
+    /// Machine description (TOML).
+    pub model: PathBuf,
+    /// Synchronous speeds of the motors, rad/s: `start:stop:step`, or a comma-separated list of
+    /// values and ranges, e.g. `100:110:0.5` or `98,100:104:2`.
+    #[arg(long, value_parser = parse_list, allow_hyphen_values = true)]
+    pub omega: ValueList,
+    /// Throw coefficients K to aim at (each sets the eccentricity from the linear response);
+    /// a list like --omega.
+    #[arg(long = "K", value_parser = parse_list, allow_hyphen_values = true)]
+    pub throw: Option<ValueList>,
+    /// Feed masses, kg; a list like --omega (default: the description's).
+    #[arg(long, value_parser = parse_list, allow_hyphen_values = true)]
+    pub feed_mass: Option<ValueList>,
+    /// Rotor eccentricities, m; a list like --omega (not with --K, which sets them).
+    #[arg(long, value_parser = parse_list, allow_hyphen_values = true)]
+    pub eccentricity: Option<ValueList>,
+    /// CSV file of the results; its definition goes to `<out>.sweep.json`. An existing pair is
+    /// resumed.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=4096))]
+    pub threads: Option<u64>,
+    /// Run only the points with `point % n == i`, written `i/n` (e.g. a Slurm array task).
+    #[arg(long, value_parser = parse_shard)]
+    pub shard: Option<Shard>,
+    /// How each steady state is sought.
+    #[command(flatten)]
+    pub steady: SteadyArgs,
+    /// Stop after this many newly finished points (for tests of resuming).
+    #[arg(long, hide = true)]
+    pub stop_after: Option<usize>,
+}
+
+/// Arguments of `vibrodyn tune`.
+#[derive(Debug, clap::Args)]
+pub struct TuneArgs {
+    /// Machine description (TOML).
+    pub model: PathBuf,
+    /// Feed mass, kg (default: the description's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub feed_mass: Option<f64>,
+    /// Throw coefficient K to aim at, at every speed (sets the eccentricity).
+    #[arg(long = "K", allow_negative_numbers = true)]
+    pub throw: Option<f64>,
+    /// Eccentricity of the rotors, m (not with --K).
+    #[arg(long, allow_negative_numbers = true)]
+    pub eccentricity: Option<f64>,
+    /// Interval of synchronous speeds to search, `low:high` in rad/s.
+    #[arg(long, default_value = "95:115", value_parser = parse_bracket)]
+    pub bracket: (f64, f64),
+    /// Width of the final interval of the search, rad/s.
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
+    pub omega_tolerance: f64,
+    /// How each steady state is sought.
+    #[command(flatten)]
+    pub steady: SteadyArgs,
+    /// JSON file for the result and every evaluated point.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+/// Arguments of `vibrodyn merge`.
+#[derive(Debug, clap::Args)]
+pub struct MergeArgs {
+    /// The merged CSV to write (with its `<out>.sweep.json`).
+    pub out: PathBuf,
+    /// Shard CSV files of one sweep (each with its `.sweep.json`).
+    #[arg(required = true)]
+    pub shards: Vec<PathBuf>,
+    /// Write the merged file even if points of the sweep are missing (resume it with
+    /// `vibrodyn sweep` to fill them).
+    #[arg(long)]
+    pub allow_incomplete: bool,
+}
+
+/// A list of values from the command line, in the order given.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValueList(
+    /// The values.
+    pub Vec<f64>,
+);
+
+/// One shard of a sweep: the points with `point % count == index`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Shard {
+    /// Which shard, `0..count`.
+    pub index: u64,
+    /// How many shards.
+    pub count: u64,
+}
+
+/// Parses `v1,v2,start:stop:step,...`: positive, finite, distinct values.
+fn parse_list(text: &str) -> Result<ValueList, String> {
+    let mut values = Vec::new();
+    for item in text.split(',') {
+        let item = item.trim();
+        if item.is_empty() {
+            return Err(format!(
+                "`{text}`: empty item (expected values or start:stop:step, comma-separated)"
+            ));
+        }
+        if item.contains(':') {
+            let range = item.parse::<OmegaRange>().map_err(|e| e.to_string())?;
+            values.extend(range.points());
+        } else {
+            let v: f64 = item
+                .parse()
+                .map_err(|_| format!("`{item}` is not a number"))?;
+            values.push(v);
+        }
+    }
+    for &v in &values {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!(
+                "`{text}`: every value must be positive and finite (got {v})"
+            ));
+        }
+    }
+    for (i, a) in values.iter().enumerate() {
+        if values[..i].contains(a) {
+            return Err(format!("`{text}`: the value {a} appears twice"));
+        }
+    }
+    if values.len() > 1_000_000 {
+        return Err(format!(
+            "`{text}`: {} values is more than the limit of 1000000",
+            values.len()
+        ));
+    }
+    Ok(ValueList(values))
+}
+
+/// Parses `i/n` with `0 <= i < n`.
+fn parse_shard(text: &str) -> Result<Shard, String> {
+    let (i, n) = text
+        .split_once('/')
+        .ok_or_else(|| format!("`{text}`: expected i/n, e.g. 0/4"))?;
+    let index: u64 = i
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}`: the index `{i}` is not a whole number >= 0"))?;
+    let count: u64 = n
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}`: the count `{n}` is not a whole number >= 1"))?;
+    if count == 0 {
+        return Err(format!("`{text}`: the count must be at least 1"));
+    }
+    if index >= count {
+        return Err(format!(
+            "`{text}`: the index must be below the count (shards are 0/{count} .. {}/{count})",
+            count - 1
+        ));
+    }
+    Ok(Shard { index, count })
+}
+
+/// Parses `low:high` with `0 < low < high`.
+fn parse_bracket(text: &str) -> Result<(f64, f64), String> {
+    let (a, b) = text
+        .split_once(':')
+        .ok_or_else(|| format!("`{text}`: expected low:high in rad/s, e.g. 95:115"))?;
+    let lo: f64 = a
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{a}` is not a number"))?;
+    let hi: f64 = b
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{b}` is not a number"))?;
+    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
+        return Err(format!("`{text}`: needs 0 < low < high"));
+    }
+    Ok((lo, hi))
 }
 
 /// Arguments of `vibrodyn run`.

@@ -31,6 +31,28 @@ pub enum CliError {
     /// A figure could not be drawn.
     #[error(transparent)]
     Plot(#[from] vibrodyn_plot::PlotError),
+    /// The tuning search failed.
+    #[error(transparent)]
+    Tune(#[from] vibrodyn_analysis::TuneError),
+    /// An existing sweep file cannot be resumed (another definition, a foreign or damaged file).
+    #[error("cannot resume `{path}`: {reason}")]
+    Resume {
+        /// The sweep CSV.
+        path: PathBuf,
+        /// Why.
+        reason: String,
+    },
+    /// Shard files cannot be merged.
+    #[error("merge: {0}")]
+    Merge(String),
+    /// An input file could not be read.
+    #[error("cannot read `{path}`: {message}")]
+    Input {
+        /// The file.
+        path: PathBuf,
+        /// The reason.
+        message: String,
+    },
     /// An output file could not be written.
     #[error("cannot write `{path}`: {message}")]
     Output {
@@ -45,6 +67,14 @@ impl CliError {
     /// Process exit code for this error.
     pub fn exit_code(&self) -> u8 {
         1
+    }
+
+    /// An input error for `path`.
+    pub fn input(path: &std::path::Path, e: impl std::fmt::Display) -> Self {
+        CliError::Input {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        }
     }
 
     /// An output error for `path`.

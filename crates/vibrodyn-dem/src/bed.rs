@@ -224,6 +224,11 @@ impl DemBed {
         Ok(load)
     }
 
+    /// Take the bed apart (for the feed model, which drives the force engine itself).
+    pub(crate) fn into_parts(self) -> (BedConfig, Particles, ForceEngine, Vec<f64>, Vec<f64>) {
+        (self.config, self.particles, self.engine, self.q, self.v)
+    }
+
     /// Translational and rotational kinetic energy \[J\].
     pub fn kinetic_energy_j(&self) -> (f64, f64) {
         stats::kinetic_energy_j(&self.particles, &self.v)
@@ -237,8 +242,7 @@ impl DemBed {
     /// Elastic energy \[J\] stored in all contacts (pairs and walls at `frame`) on the loading
     /// branch of the laws: for energy-conservation checks.
     pub fn elastic_energy_j(&mut self, frame: &WallFrame) -> f64 {
-        self.engine
-            .update_neighbors(&self.q, &self.particles.radius_m);
+        self.engine.update_neighbors(&self.q, &self.particles);
         let r = &self.particles.radius_m;
         let q = &self.q;
         let mut e = 0.0;
@@ -310,7 +314,7 @@ impl DemBed {
         let mut bed = Self::new(config, cp.particles, cp.q, cp.v)?;
         let n = bed.len();
         let stride = bed.engine.wall_stride;
-        bed.engine.update_neighbors(&bed.q, &bed.particles.radius_m);
+        bed.engine.update_neighbors(&bed.q, &bed.particles);
         let (saved_pairs, saved_hist): (Vec<[u32; 2]>, Vec<_>) =
             cp.pair_history.into_iter().unzip();
         if saved_pairs.windows(2).any(|w| w[0] >= w[1])

@@ -9,6 +9,8 @@
 //! * [`law`]: contact models, the exact LAMMPS granular law of the peer workload
 //!   ([`LammpsGranular`]) and the laws of `vibrodyn-contact`.
 //! * [`Wall`], [`WallFrame`]: floors and segments in the moving frame.
+//! * [`ParticleBedFeed`]: the bed as a `vibrodyn_feed::FeedModel` on a trough body
+//!   ([`Trough`], [`ParticleBedSpec`]), filled and settled once, saved and reloaded.
 //! * [`LatticeFill`], [`settle()`], [`Checkpoint`], [`LammpsData`]: making, settling, saving and
 //!   importing beds.
 //!
@@ -17,8 +19,11 @@
 #![warn(missing_docs)]
 
 pub mod bed;
+pub mod bed_feed;
+pub mod bed_spec;
 pub mod checkpoint;
 pub mod config;
+pub mod contact_power;
 pub mod error;
 pub mod fill;
 mod forces;
@@ -31,13 +36,18 @@ pub mod particles;
 pub mod radii;
 pub mod rng;
 pub mod settle;
+pub mod snapshot;
 pub mod stats;
+pub mod trough;
 mod verlet;
 pub mod walls;
 
 pub use bed::DemBed;
+pub use bed_feed::ParticleBedFeed;
+pub use bed_spec::ParticleBedSpec;
 pub use checkpoint::Checkpoint;
 pub use config::BedConfig;
+pub use contact_power::ContactPower;
 pub use error::DemError;
 pub use fill::{FillAmount, Filled, LatticeFill};
 pub use frame::{WallFrame, WallLoad};
@@ -46,4 +56,6 @@ pub use law::{ContactModel, LammpsGranular};
 pub use particles::{MassModel, Particles};
 pub use radii::RadiusDistribution;
 pub use settle::{settle, SettleOptions, SettleReport};
+pub use snapshot::{write_snapshot, SnapshotView};
+pub use trough::{Trough, TroughEnds};
 pub use walls::Wall;

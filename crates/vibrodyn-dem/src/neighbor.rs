@@ -7,12 +7,29 @@ use rayon::prelude::*;
 /// Particles per parallel work item of the list build.
 const BUILD_CHUNK: usize = 256;
 
-/// Minimum-image `dx` for an optional period along x.
+/// Minimum-image `dx` for an optional period along x: `dx − p round(dx/p)`, skipping the
+/// (library-call) rounding when `|dx| < p/2`, where it is the identity, bit for bit.
 #[inline]
 pub(crate) fn min_image(dx: f64, period_m: Option<f64>) -> f64 {
     match period_m {
-        Some(p) => dx - p * (dx / p).round(),
-        None => dx,
+        Some(p) if dx.abs() >= 0.5 * p => dx - p * (dx / p).round(),
+        _ => dx,
+    }
+}
+
+/// `x.rem_euclid(p)` without the library call when `x` is within one period of `[0, p)`: there
+/// `x % p` is `x`, `x − p` (exact) or `x` followed by `+ p`, which is what `rem_euclid` computes,
+/// so the result is the same bits.
+#[inline]
+pub(crate) fn wrap(x: f64, p: f64) -> f64 {
+    if (0.0..p).contains(&x) {
+        x
+    } else if x >= p && x < 2.0 * p {
+        x - p
+    } else if x < 0.0 && x > -p {
+        x + p
+    } else {
+        x.rem_euclid(p)
     }
 }
 
@@ -88,7 +105,7 @@ impl NeighborList {
         let r_max = radius_m.iter().fold(0.0f64, |a, &b| a.max(b));
         let cell = 2.0 * r_max + self.skin_m;
         let xs = |i: usize| match self.period_m {
-            Some(p) => q[3 * i].rem_euclid(p),
+            Some(p) => wrap(q[3 * i], p),
             None => q[3 * i],
         };
         let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);

@@ -57,17 +57,26 @@ impl Dynamics {
 
     fn assemble_mass(&mut self, model: &Model) {
         let n = model.dof();
-        self.mass.fill(0.0);
+        let m = self.mass.as_mut_slice(); // column-major, n x n
+        m.iter_mut().for_each(|x| *x = 0.0);
         for (b, k) in model.bodies.iter().zip(&self.kin.bodies) {
-            for i in 0..n {
-                let (xi, yi, ti) = (k.jx[i], k.jy[i], k.jth[i]);
-                if xi == 0.0 && yi == 0.0 && ti == 0.0 {
+            let (jx, jy, jth) = (&k.jx[..n], &k.jy[..n], &k.jth[..n]);
+            let (mass, inertia) = (b.mass_kg, b.inertia_kg_m2);
+            for j in 0..n {
+                let (xj, yj, tj) = (mass * jx[j], mass * jy[j], inertia * jth[j]);
+                if xj == 0.0 && yj == 0.0 && tj == 0.0 {
                     continue;
                 }
-                for j in 0..n {
-                    self.mass[(i, j)] +=
-                        b.mass_kg * (xi * k.jx[j] + yi * k.jy[j]) + b.inertia_kg_m2 * ti * k.jth[j];
+                // Lower triangle of column j (rows i >= j); mirrored below.
+                let col = &mut m[j * n..(j + 1) * n];
+                for i in j..n {
+                    col[i] += xj * jx[i] + yj * jy[i] + tj * jth[i];
                 }
+            }
+        }
+        for j in 0..n {
+            for i in j + 1..n {
+                m[i * n + j] = m[j * n + i];
             }
         }
     }
@@ -86,8 +95,10 @@ impl Dynamics {
             let fx = b.mass_kg * (g[0] - k.a_bias[0]);
             let fy = b.mass_kg * (g[1] - k.a_bias[1]);
             let tau = -b.inertia_kg_m2 * k.alpha_bias;
-            for (i, o) in out.iter_mut().enumerate() {
-                *o += fx * k.jx[i] + fy * k.jy[i] + tau * k.jth[i];
+            let n = out.len();
+            let (jx, jy, jth) = (&k.jx[..n], &k.jy[..n], &k.jth[..n]);
+            for i in 0..n {
+                out[i] += fx * jx[i] + fy * jy[i] + tau * jth[i];
             }
         }
     }

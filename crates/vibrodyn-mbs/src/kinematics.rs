@@ -174,17 +174,18 @@ impl Kinematics {
                     - al_c * pw2[k]
                     + w_c * w_c * w2[k];
             }
+            let (pjx, pjy, pjth) = (&parent.jx[..n], &parent.jy[..n], &parent.jth[..n]);
+            let (ju0, ju1, jpsi) = (&self.ju[0][..n], &self.ju[1][..n], &self.jpsi[..n]);
+            let (cjx, cjy, cjth) = (&mut child.jx[..n], &mut child.jy[..n], &mut child.jth[..n]);
             for i in 0..n {
-                let jth_p = parent.jth[i];
-                let jth_c = jth_p + self.jpsi[i];
+                let jth_p = pjth[i];
+                let jth_c = jth_p + jpsi[i];
                 // R(th_p) Ju
-                let rju = [
-                    cp * self.ju[0][i] - sp * self.ju[1][i],
-                    sp * self.ju[0][i] + cp * self.ju[1][i],
-                ];
-                child.jth[i] = jth_c;
-                child.jx[i] = parent.jx[i] + pw1[0] * jth_p + rju[0] - pw2[0] * jth_c;
-                child.jy[i] = parent.jy[i] + pw1[1] * jth_p + rju[1] - pw2[1] * jth_c;
+                let rju0 = cp * ju0[i] - sp * ju1[i];
+                let rju1 = sp * ju0[i] + cp * ju1[i];
+                cjth[i] = jth_c;
+                cjx[i] = pjx[i] + pw1[0] * jth_p + rju0 - pw2[0] * jth_c;
+                cjy[i] = pjy[i] + pw1[1] * jth_p + rju1 - pw2[1] * jth_c;
             }
         }
     }
@@ -229,8 +230,11 @@ impl Kinematics {
         let b = self.frame(frame);
         let ps = perp(rotate_sc(b.sin_theta, b.cos_theta, local));
         let moment = ps[0] * d[0] + ps[1] * d[1];
-        for (i, o) in out.iter_mut().enumerate() {
-            *o += scale * (d[0] * b.jx[i] + d[1] * b.jy[i] + moment * b.jth[i]);
+        let n = out.len();
+        let (jx, jy, jth) = (&b.jx[..n], &b.jy[..n], &b.jth[..n]);
+        let (dx, dy, dm) = (scale * d[0], scale * d[1], scale * moment);
+        for i in 0..n {
+            out[i] += dx * jx[i] + dy * jy[i] + dm * jth[i];
         }
     }
 

@@ -1,7 +1,10 @@
 //! One module per subcommand.
 
 mod harmonic;
+mod merge;
 mod run;
+mod sweep;
+mod tune;
 
 use crate::cli::{Cli, Command};
 use crate::error::CliError;
@@ -11,6 +14,9 @@ pub fn run(args: Cli) -> Result<(), CliError> {
     match args.command {
         Command::Harmonic(a) => harmonic::run(&a),
         Command::Run(a) => run::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
+        Command::Tune(a) => tune::run(&a),
+        Command::Merge(a) => merge::run(&a),
     }
 }
 

@@ -81,7 +81,7 @@ impl LammpsGranular {
 
     /// [`LammpsGranular::evaluate`] with the Tsuji coefficient `alpha` computed by the caller
     /// (once per force evaluation instead of once per contact).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn evaluate_with_alpha(
         &self,
         k: &ContactKinematics,
@@ -124,7 +124,17 @@ impl LammpsGranular {
             h[1] += vtr[1] * dt_s;
         }
         let mut fs = [-kt * h[0] - damp_t * vtr[0], -kt * h[1] - damp_t * vtr[1]];
-        let fsmag = (fs[0] * fs[0] + fs[1] * fs[1]).sqrt();
+        let fs2 = fs[0] * fs[0] + fs[1] * fs[1];
+        // Clearly below the Coulomb limit: skip the square root. The margin (1e-14, far above
+        // the rounding of the squares and of the root) makes this decide exactly as
+        // `sqrt(fs2) > fscrit` does.
+        if fs2 < fscrit * fscrit * (1.0 - 1e-14) {
+            return ContactOutput {
+                force_n: [nx * fntot + fs[0], ny * fntot + fs[1]],
+                tangential_n: fs,
+            };
+        }
+        let fsmag = fs2.sqrt();
         if fsmag > fscrit {
             let shrmag = (h[0] * h[0] + h[1] * h[1]).sqrt();
             if shrmag != 0.0 {

@@ -6,7 +6,7 @@ mod lammps;
 
 pub use lammps::LammpsGranular;
 
-use vibrodyn_contact::ContactParameters;
+use vibrodyn_contact::{ContactParameters, NormalContactLaw};
 
 use crate::error::DemError;
 
@@ -89,6 +89,39 @@ impl ContactModel {
         }
     }
 
+    /// Normal force \[N\] on the loading branch at `overlap_m` (no damping), for step-size
+    /// hints and static estimates.
+    pub fn loading_force_n(&self, overlap_m: f64, r_eff_m: f64) -> f64 {
+        if overlap_m <= 0.0 {
+            return 0.0;
+        }
+        match self {
+            Self::Lammps(l) => l.kn_pa * (r_eff_m * overlap_m).sqrt() * overlap_m,
+            Self::Law(p) => p.normal.force(
+                overlap_m,
+                f64::MIN_POSITIVE,
+                &mut vibrodyn_contact::NormalState::default(),
+            ),
+        }
+    }
+
+    /// Tangent stiffness \[N/m\] of the loading branch at `overlap_m`.
+    pub fn loading_stiffness_n_m(&self, overlap_m: f64, r_eff_m: f64) -> f64 {
+        if overlap_m <= 0.0 {
+            return 0.0;
+        }
+        match self {
+            Self::Lammps(l) => 1.5 * l.kn_pa * (r_eff_m * overlap_m).sqrt(),
+            Self::Law(p) => p.normal.tangent_stiffness(overlap_m),
+        }
+    }
+
+    /// True when the history is a vector in world axes (LAMMPS' ξ), which turns with the frame;
+    /// false for the scalar springs of the `vibrodyn-contact` laws.
+    pub fn history_is_vector(&self) -> bool {
+        matches!(self, Self::Lammps(_))
+    }
+
     /// Elastic energy \[J\] stored at `overlap_m` on the loading branch (for energy checks).
     pub fn elastic_energy_j(&self, overlap_m: f64, r_eff_m: f64) -> f64 {
         if overlap_m <= 0.0 {
@@ -110,7 +143,7 @@ pub(crate) enum Prepared {
 
 impl Prepared {
     /// Same as [`ContactModel::evaluate`].
-    #[inline]
+    #[inline(always)]
     pub(crate) fn evaluate(
         &self,
         k: &ContactKinematics,
