@@ -8,7 +8,7 @@ pub const USAGE: &str = "\
 usage:
   vibrodyn-bench [ratios] [--repeats N]
       cost ratios against baselines run in the same process (median of N samples, default 11)
-  vibrodyn-bench work-precision [--system two_mass|hertz_bounce] [--out FILE.csv]
+  vibrodyn-bench work-precision [--system two_mass|hertz_bounce|feeder] [--out FILE.csv]
                                 [--plot FILE.png] [--repeats N]
       every scheme over a range of steps/tolerances against a converged reference
       (default system two_mass, repeats 5); --plot also writes FILE_rhs_evals.png
@@ -174,6 +174,15 @@ mod tests {
                 out: Some("a.csv".into()),
                 plot: Some("b.png".into()),
                 repeats: 2
+            }
+        );
+        assert_eq!(
+            parse(&args("work-precision --system feeder")).unwrap(),
+            Command::WorkPrecision {
+                study: Study::Feeder,
+                out: None,
+                plot: None,
+                repeats: 5
             }
         );
         assert_eq!(

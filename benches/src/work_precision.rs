@@ -14,14 +14,22 @@
 //!   mechanical energy left after [`BOUNCE_T_END_S`] (several bounces), relative to the initial
 //!   energy, against a dopri5 reference at `rtol = 1e-12`.
 //!
-//! The machine with feed does not exist yet; to study it, implement [`SecondOrderSystem`] for it
-//! and call [`vibrodyn_integrate::work_precision::run_sweep`] with a functional and sweeps like
-//! those of [`Study::sweeps`].
+//! - [`Study::Feeder`]: the paper's feeder with 800 kg of feed in 5 x 4 layers
+//!   (`examples/feeder_frahm.toml`, a [`FedMachine`] of 45 coordinates), motors driving, started
+//!   on its linear steady state and run for [`FEEDER_T_END_S`]; the output is the foundation force
+//!   (major semi-axis of the first-harmonic ellipse of the ground force, Hann window over the last
+//!   [`FEEDER_WINDOW_S`], at the mean rotor speed of that window, sampled every
+//!   [`FEEDER_SAMPLE_S`]), relative to an RK4 reference at [`FEEDER_REFERENCE_STEP_S`] that is
+//!   checked against the run at twice that step.
 
 use crate::two_mass::TwoMassMachine;
+use num_complex::Complex64;
 use std::f64::consts::PI;
 use std::path::Path;
+use vibrodyn_analysis::{linear_start, HarmonicAccumulator};
 use vibrodyn_contact::{DampingRelation, HuntCrossley, NormalContactLaw, NormalState};
+use vibrodyn_description::MachineDescription;
+use vibrodyn_feed::{build_machine, FedMachine};
 use vibrodyn_integrate::work_precision::{
     reference_value, run_sweep, to_csv, FinalValue, OutputFunctional, Problem, Sweep,
     WorkPrecisionPoint,
@@ -37,6 +45,95 @@ pub const BOUNCE_T_END_S: f64 = 0.35;
 
 /// Standard gravity, m/s^2.
 pub const GRAVITY_M_S2: f64 = 9.81;
+
+/// Simulated time of the feeder study from the linear start, s.
+pub const FEEDER_T_END_S: f64 = 2.0;
+
+/// Measuring window of the feeder study (the last part of the run), s.
+pub const FEEDER_WINDOW_S: f64 = 1.0;
+
+/// Spacing of the observer outputs (the samples of the ground force) of the feeder study, s.
+/// The same for every scheme, so that the functional is the same quadrature of the trajectory.
+pub const FEEDER_SAMPLE_S: f64 = 1e-4;
+
+/// Step of the RK4 reference of the feeder study, s (checked against twice this step).
+pub const FEEDER_REFERENCE_STEP_S: f64 = 1.5625e-6;
+
+/// Timed runs per point of the feeder study at most (`--repeats` is capped to it): one sweep
+/// takes about a minute of CPU, the implicit scheme alone a third of it, and the cost axis that
+/// matters is the evaluation count, which does not depend on the timing.
+pub const FEEDER_MAX_REPEATS: usize = 1;
+
+/// The foundation force of a fed machine over a window at the end of a run: the major semi-axis
+/// of the ellipse of the ground force's first harmonic, Hann window, at the mean speed of a rotor
+/// over the window (as the steady-state engine measures it, `docs/steady-state.md`).
+///
+/// The ground force is evaluated on a second [`FedMachine`] of the same model (`probe`), because
+/// the integrated one is borrowed by the integrator while the observer runs.
+#[derive(Debug)]
+pub struct FoundationForce<'a> {
+    probe: FedMachine<'a>,
+    rotor: usize,
+    window_start_s: f64,
+    window_s: f64,
+    /// `(t, F_x, F_y, rotor speed)` in the window.
+    samples: Vec<[f64; 4]>,
+}
+
+impl<'a> FoundationForce<'a> {
+    /// Measures over `[window_start_s, window_start_s + window_s]` with the speed of machine
+    /// coordinate `rotor` (rad/s) as the frequency; `probe` computes the ground force.
+    pub fn new(probe: FedMachine<'a>, rotor: usize, window_start_s: f64, window_s: f64) -> Self {
+        Self {
+            probe,
+            rotor,
+            window_start_s,
+            window_s,
+            samples: Vec::new(),
+        }
+    }
+}
+
+impl OutputFunctional for FoundationForce<'_> {
+    fn start(&mut self) {
+        self.samples.clear();
+    }
+
+    fn observe(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        if t >= self.window_start_s - 1e-9 {
+            let f = self.probe.ground_force(t, q, v);
+            self.samples.push([t, f[0], f[1], v[self.rotor]]);
+        }
+    }
+
+    /// `NaN` if the window holds fewer than two samples (a run that stopped early).
+    fn value(&mut self, _t_final: f64, _state: &State) -> f64 {
+        let s = &self.samples;
+        if s.len() < 2 {
+            return f64::NAN;
+        }
+        let span = s[s.len() - 1][0] - s[0][0];
+        let omega = s
+            .windows(2)
+            .map(|w| 0.5 * (w[0][3] + w[1][3]) * (w[1][0] - w[0][0]))
+            .sum::<f64>()
+            / span;
+        let mut fx = HarmonicAccumulator::hann(omega, self.window_start_s, self.window_s);
+        let mut fy = fx.clone();
+        for x in s {
+            fx.push(x[0], x[1]);
+            fy.push(x[0], x[2]);
+        }
+        ellipse_major(fx.phasor(), fy.phasor())
+    }
+}
+
+/// Major semi-axis of the ellipse `Re([a, b] e^{i w t})` (the peak magnitude over a period).
+pub fn ellipse_major(a: Complex64, b: Complex64) -> f64 {
+    // |v(t)|^2 = (|a|^2 + |b|^2)/2 + Re((a^2 + b^2) e^{2 i w t})/2.
+    let s = a * a + b * b;
+    (0.5 * (a.norm_sqr() + b.norm_sqr()) + 0.5 * s.norm()).sqrt()
+}
 
 /// A mass `m` above a rigid floor at `x = 0`, under gravity, on a Hunt–Crossley contact
 /// `F = k d^p (1 + 3/2 alpha d')` for the overlap `d = -x > 0` (clamped at zero).
@@ -124,17 +221,20 @@ pub enum Study {
     TwoMass,
     /// The mass bouncing on a stiff Hunt–Crossley contact, energy left at the end.
     HertzBounce,
+    /// The paper's feeder with 800 kg of feed in 5 x 4 layers, foundation force.
+    Feeder,
 }
 
 impl Study {
     /// Names accepted by `--system`.
-    pub const NAMES: [&'static str; 2] = ["two_mass", "hertz_bounce"];
+    pub const NAMES: [&'static str; 3] = ["two_mass", "hertz_bounce", "feeder"];
 
     /// The study of a `--system` name.
     pub fn from_name(name: &str) -> Result<Self, String> {
         match name {
             "two_mass" => Ok(Study::TwoMass),
             "hertz_bounce" => Ok(Study::HertzBounce),
+            "feeder" => Ok(Study::Feeder),
             other => Err(format!(
                 "unknown system `{other}` (known: {})",
                 Self::NAMES.join(", ")
@@ -147,6 +247,7 @@ impl Study {
         match self {
             Study::TwoMass => "two_mass",
             Study::HertzBounce => "hertz_bounce",
+            Study::Feeder => "feeder",
         }
     }
 
@@ -155,6 +256,7 @@ impl Study {
         match self {
             Study::TwoMass => "relative error of the trough amplitude [-]",
             Study::HertzBounce => "error of the final energy / initial energy [-]",
+            Study::Feeder => "relative error of the foundation force [-]",
         }
     }
 
@@ -219,6 +321,31 @@ impl Study {
                     &decades(1e-3, 13, 4),
                 ),
             ],
+            // Halvings, so that every step divides the sample spacing FEEDER_SAMPLE_S (or is a
+            // multiple of it): all runs sample the ground force at the same times. The stiffest
+            // contact (40 kg layer under three layers, k_H = 1e10) has a period of about 3 ms
+            // near rest; the regularised friction and contact rate are stiffer (see
+            // docs/integrators.md, section 8).
+            Study::Feeder => {
+                let halvings = |hi: f64, n: usize| -> Vec<f64> {
+                    (0..n).map(|k| hi / 2f64.powi(k as i32)).collect()
+                };
+                vec![
+                    Sweep::steps("rk4", p("rk4"), &halvings(2e-4, 7)),
+                    Sweep::steps("velocity_verlet", p("velocity_verlet"), &halvings(1e-4, 7)),
+                    Sweep::steps(
+                        "symplectic_euler",
+                        p("symplectic_euler"),
+                        &halvings(1e-4, 7),
+                    ),
+                    Sweep::tolerances("dopri5", p("dopri5"), &decades(1e-3, 13, 2), 1e-3),
+                    Sweep::steps(
+                        "hht_alpha(-0.1)",
+                        p("hht_alpha:alpha=-0.1"),
+                        &halvings(2e-4, 5),
+                    ),
+                ]
+            }
         }
     }
 
@@ -290,6 +417,76 @@ impl Study {
                         sys.law.k,
                         reference / e0,
                         sys.fastest_period().unwrap_or(f64::NAN),
+                    ),
+                ))
+            }
+            Study::Feeder => {
+                let path = crate::feeder::default_feeder_path();
+                let machine = MachineDescription::from_path(&path).map_err(|e| e.to_string())?;
+                let omega0 = machine
+                    .motors
+                    .first()
+                    .map(|m| m.synchronous_speed_rad_s)
+                    .ok_or_else(|| format!("{}: the feeder study needs a motor", path.display()))?;
+                let (model, columns) = build_machine(&machine).map_err(|e| e.to_string())?;
+                let rotor = model
+                    .coordinates()
+                    .iter()
+                    .position(|c| c.name.ends_with(".phi"))
+                    .ok_or_else(|| format!("{}: no rotor coordinate", path.display()))?;
+                let start = linear_start(&machine, omega0).map_err(|e| e.to_string())?;
+                let (qm, vm) = start.state_for(&model, 0.0);
+                let mut system = FedMachine::new(&model);
+                for (host, c) in columns {
+                    system = system.with_feed(&host, Box::new(c))?;
+                }
+                let (q0, v0) = system.initial_state(&qm, &vm);
+                let mut problem = Problem::new(0.0, FEEDER_T_END_S, q0, v0);
+                problem.options.output_interval_s = Some(FEEDER_SAMPLE_S);
+                let mut functional = FoundationForce::new(
+                    FedMachine::new(&model),
+                    rotor,
+                    FEEDER_T_END_S - FEEDER_WINDOW_S,
+                    FEEDER_WINDOW_S,
+                );
+                let reference_at = |h: f64,
+                                    system: &mut FedMachine,
+                                    functional: &mut FoundationForce|
+                 -> Result<f64, String> {
+                    let scheme: Scheme = format!("rk4:step_s={h:e}")
+                        .parse()
+                        .map_err(|e| format!("reference scheme: {e}"))?;
+                    reference_value(system, &problem, functional, &scheme)
+                        .map_err(|e| format!("reference rk4 at {h:e} s: {e}"))
+                };
+                let reference =
+                    reference_at(FEEDER_REFERENCE_STEP_S, &mut system, &mut functional)?;
+                let coarse =
+                    reference_at(2.0 * FEEDER_REFERENCE_STEP_S, &mut system, &mut functional)?;
+                let repeats = repeats.min(FEEDER_MAX_REPEATS);
+                for sweep in &sweeps {
+                    points.extend(
+                        run_sweep(
+                            &mut system,
+                            &problem,
+                            &mut functional,
+                            reference,
+                            reference,
+                            sweep,
+                            repeats,
+                        )
+                        .map_err(|e| format!("{}: {e}", sweep.label))?,
+                    );
+                }
+                Ok((
+                    points,
+                    format!(
+                        "{} ({} coordinates, {:.0} kg of feed) from its linear start at {omega0} rad/s, {FEEDER_T_END_S} s; foundation force over the last {FEEDER_WINDOW_S} s (Hann, mean rotor speed) {reference:.9e} N (rk4 step {FEEDER_REFERENCE_STEP_S:e} s; at twice the step {coarse:.9e} N, relative difference {:.2e}); fastest contact period {:.3e} s; timed {repeats} x per point (--repeats capped at {FEEDER_MAX_REPEATS})",
+                        path.file_name().and_then(|n| n.to_str()).unwrap_or("feeder"),
+                        system.dof(),
+                        system.feed_mass_kg(),
+                        ((coarse - reference) / reference).abs(),
+                        system.fastest_period().unwrap_or(f64::NAN),
                     ),
                 ))
             }
@@ -445,7 +642,7 @@ mod tests {
 
     #[test]
     fn every_sweep_value_is_a_valid_scheme() {
-        for study in [Study::TwoMass, Study::HertzBounce] {
+        for study in [Study::TwoMass, Study::HertzBounce, Study::Feeder] {
             for sweep in study.sweeps() {
                 for &x in &sweep.values {
                     sweep.scheme_at(x).unwrap();

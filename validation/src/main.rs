@@ -8,7 +8,9 @@
 //! its figures, CSV data and a Markdown section; the numbers in the Markdown are computed in the
 //! same run, never typed in.
 
+mod control;
 mod feeder;
+mod fidelity;
 mod fig4;
 mod fig5;
 mod report;
@@ -31,10 +33,12 @@ fn main() -> ExitCode {
             "feeder",
             "feeder_quick",
             "work_precision",
+            "fidelity",
+            "control",
         ]
         .contains(&s.as_str())
     }) {
-        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, feeder, feeder_quick, work_precision, all)");
+        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, feeder, feeder_quick, work_precision, fidelity, control, all)");
         return ExitCode::from(2);
     }
     if let Err(e) = std::fs::create_dir_all(&out) {
@@ -86,6 +90,24 @@ fn main() -> ExitCode {
             }
             Err(e) => {
                 eprintln!("error: work_precision study failed: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    if wanted("fidelity") {
+        match fidelity::run(&examples, &out) {
+            Ok(summary) => println!("{summary}"),
+            Err(e) => {
+                eprintln!("error: fidelity study failed: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    if wanted("control") {
+        match control::run(&examples, &out) {
+            Ok(summary) => println!("{summary}"),
+            Err(e) => {
+                eprintln!("error: control study failed: {e}");
                 return ExitCode::FAILURE;
             }
         }

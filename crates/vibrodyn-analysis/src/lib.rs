@@ -5,6 +5,7 @@
 
 mod accumulator;
 mod driven;
+mod feeds;
 mod fourier;
 mod linear_start;
 mod settings;
@@ -13,6 +14,9 @@ mod tune;
 
 pub use accumulator::HarmonicAccumulator;
 pub use driven::{driven_steady_state, DrivenError, DrivenOptions, DrivenResponse};
+pub use feeds::{
+    build_feeds, check_history_steps, particle_bed, particle_bed_spec, BuildFeedsError, HostedFeed,
+};
 pub use fourier::first_harmonic;
 pub use linear_start::{linear_start, LinearStart};
 pub use settings::{linear_normal_amplitude, Settings, SettingsError};

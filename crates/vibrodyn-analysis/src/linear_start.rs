@@ -6,11 +6,9 @@
 //! to settle.
 
 use num_complex::Complex64;
-use vibrodyn_description::{
-    CoordinateSource, ExcitationFrequencyDescription, FeedDescription, MachineDescription,
-};
+use vibrodyn_description::{ExcitationFrequencyDescription, MachineDescription};
 use vibrodyn_harmonic::{HarmonicResponse, HarmonicSolver};
-use vibrodyn_mbs::{AnalysisError, EquilibriumOptions, Model};
+use vibrodyn_mbs::{linearize_description, AnalysisError, Model};
 
 /// The static equilibrium and the frequency response of a description at `omega`, with its
 /// own-coordinate rotors turning at `omega` (column feeds as added mass).
@@ -37,40 +35,18 @@ pub fn linear_start(
 ) -> Result<LinearStart, AnalysisError> {
     let mut d = machine.clone();
     d.machine.excitation_frequency = Some(ExcitationFrequencyDescription::Fixed { omega_rad_s });
-    for feed in &mut d.feeds {
-        if let FeedDescription::Columns(c) = feed {
-            *feed = FeedDescription::AddedMass {
-                name: c.name.clone(),
-                host: c.host.clone(),
-                mass_kg: c.mass_kg,
-                surface_angle_rad: 0.0,
-            };
-        }
-    }
-    let model = Model::from_description(&d)?;
-    let drives: Vec<(usize, f64)> = d
-        .rotors
-        .iter()
-        .filter(|r| r.coordinate == CoordinateSource::Own)
-        .filter_map(|r| model.coordinate_index(&format!("{}.phi", r.name)))
-        .map(|i| (i, 1.0))
-        .collect();
-    let held = EquilibriumOptions {
-        held: drives.iter().map(|d| d.0).collect(),
-        ..Default::default()
-    };
-    let q_eq = model.static_equilibrium(0.0, &vec![0.0; model.dof()], &held)?;
-    let lin = model.linearize(0.0, &q_eq, &drives);
-    let response = HarmonicSolver::new(&lin.linear)
+    let lin = linearize_description(&d)?;
+    let response = HarmonicSolver::new(&lin.linearization.linear)
         .solve(omega_rad_s)
         .map_err(|e| AnalysisError::Unsupported {
             key: "frequency response".into(),
             rule: e.to_string(),
         })?;
+    let (model, q_eq, drives, kept) = (lin.model, lin.q_eq, lin.drives, lin.linearization.kept);
     Ok(LinearStart {
         model,
         q_eq,
-        kept: lin.kept,
+        kept,
         drives,
         omega_rad_s,
         response,

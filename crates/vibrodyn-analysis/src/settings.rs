@@ -98,6 +98,7 @@ impl Settings {
                 match f {
                     FeedDescription::AddedMass { mass_kg, .. } => *mass_kg = mass,
                     FeedDescription::Columns(c) => c.mass_kg = mass,
+                    FeedDescription::ParticleBed(b) => b.mass_kg = mass,
                 }
             }
         }

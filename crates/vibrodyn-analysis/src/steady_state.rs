@@ -11,6 +11,7 @@
 //! damped in the time domain, so a window-to-window test can pass before the state is steady; the
 //! validation compares the engine with long plain runs.
 
+use crate::feeds::{build_feeds, check_history_steps};
 use crate::{linear_start, HarmonicAccumulator};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -163,12 +164,11 @@ fn fed_machine<'a>(
     machine: &MachineDescription,
     model: &'a Model,
 ) -> Result<FedMachine<'a>, SteadyStateError> {
-    let (_, columns) =
-        build_machine(machine).map_err(|e| SteadyStateError::Setup(e.to_string()))?;
+    let feeds = build_feeds(machine).map_err(|e| SteadyStateError::Setup(e.to_string()))?;
     let mut system = FedMachine::new(model);
-    for (host, c) in columns {
+    for (host, feed) in feeds {
         system = system
-            .with_feed(&host, Box::new(c))
+            .with_feed(&host, feed)
             .map_err(SteadyStateError::Setup)?;
     }
     system.set_motor_names(machine.motors.iter().map(|m| m.name.clone()).collect());
@@ -237,6 +237,14 @@ pub fn steady_state(
         .scheme
         .parse()
         .map_err(|e| SteadyStateError::Setup(format!("scheme `{}`: {e}", options.scheme)))?;
+    check_history_steps(machine, &scheme).map_err(SteadyStateError::Setup)?;
+    // Feeds with a contact history (particle beds) keep it per copy: the probe's copy commits
+    // its own evaluation at every accepted step, so that it tracks the integrated one.
+    let commit_probe = machine
+        .feeds
+        .iter()
+        .any(|f| matches!(f, vibrodyn_description::FeedDescription::ParticleBed(_)));
+    let mut probe_committed_t = 0.0;
     let w_ss = machine.motors.first().map(|m| m.synchronous_speed_rad_s);
     let omega0 = options
         .start_omega_rad_s
@@ -277,6 +285,10 @@ pub fn steady_state(
             &mut state,
             &mut |ts: f64, q: &[f64], v: &[f64]| {
                 let p = probe.probe(ts, q, v, trough, &mut scratch);
+                if commit_probe && ts > probe_committed_t {
+                    probe.accept_step(ts, q, v);
+                    probe_committed_t = ts;
+                }
                 acc[0].push(ts, v[rotor]);
                 acc[1].push(ts, p.body.position_m[0]);
                 acc[2].push(ts, p.body.position_m[1]);

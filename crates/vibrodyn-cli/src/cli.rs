@@ -27,6 +27,27 @@ pub enum Command {
     Tune(TuneArgs),
     /// Joins the shard files of a sweep (`--shard i/n`) into one sorted CSV.
     Merge(MergeArgs),
+    /// Closed-loop retuning of the supply frequency under a varying feed load (docs/control.md).
+    Control(ControlArgs),
+}
+
+/// Arguments of `vibrodyn control`.
+#[derive(Debug, clap::Args)]
+pub struct ControlArgs {
+    /// Machine description (TOML).
+    pub model: PathBuf,
+    /// Control configuration (TOML: [setup], [feed], [inverter], [signal], [controller], [run]).
+    #[arg(long)]
+    pub config: PathBuf,
+    /// CSV file of the control steps (SI units in the header).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// JSON file of the whole run.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Print every control step on stderr.
+    #[arg(long)]
+    pub verbose: bool,
 }
 
 /// How the steady state of every point is sought (shared by `sweep` and `tune`).
@@ -243,18 +264,9 @@ pub struct RunArgs {
     /// Eccentricity of the rotors, m (ignored with --K).
     #[arg(long)]
     pub eccentricity: Option<f64>,
-    /// Integration scheme, e.g. `rk4:step_s=2.5e-5` or `dopri5:rtol=1e-6`.
-    #[arg(long, default_value = "rk4:step_s=2.5e-5")]
-    pub scheme: String,
-    /// Largest simulated time, s.
-    #[arg(long, default_value_t = 40.0)]
-    pub max_time: f64,
-    /// Smallest simulated time before the state may count as steady, s.
-    #[arg(long, default_value_t = 2.0)]
-    pub min_time: f64,
-    /// Relative change between consecutive windows that counts as steady.
-    #[arg(long, default_value_t = 2e-3)]
-    pub tolerance: f64,
+    /// How the steady state is sought.
+    #[command(flatten)]
+    pub steady: SteadyArgs,
     /// JSON file for the result.
     #[arg(long)]
     pub json: Option<PathBuf>,

@@ -31,6 +31,9 @@ pub enum CliError {
     /// A figure could not be drawn.
     #[error(transparent)]
     Plot(#[from] vibrodyn_plot::PlotError),
+    /// A control run failed.
+    #[error(transparent)]
+    Control(#[from] vibrodyn_control::ControlError),
     /// The tuning search failed.
     #[error(transparent)]
     Tune(#[from] vibrodyn_analysis::TuneError),

@@ -24,6 +24,7 @@ use crate::forces::ForceEngine;
 use crate::frame::WallFrame;
 use crate::particles::Particles;
 use crate::settle::SettleReport;
+use crate::trough::Trough;
 
 /// A settled DEM bed on a host body, ready for a [`vibrodyn_feed::FedMachine`].
 #[derive(Debug, Clone)]
@@ -40,6 +41,12 @@ pub struct ParticleBedFeed {
     placed: bool,
     last_error: Option<String>,
     settle_report: Option<SettleReport>,
+    /// Periodic trough: `(x_min, period)` in the host frame. Each evaluation takes every
+    /// particle's image over `[x_min, x_min + period)` of the host, so that moment arms and wall
+    /// velocities are those of the trough, not of a particle transported far along world x.
+    periodic: Option<(f64, f64)>,
+    /// Positions with the periodic images taken (scratch of every evaluation).
+    imaged_q: Vec<f64>,
 }
 
 fn frame_of(host: &HostState) -> WallFrame {
@@ -58,7 +65,60 @@ impl ParticleBedFeed {
         let (bed, report) = spec.fill_and_settle(seed)?;
         let mut feed = Self::from_bed(name, bed)?;
         feed.settle_report = Some(report);
+        feed.set_trough(&spec.trough);
         Ok(feed)
+    }
+
+    /// A feed from a settled bed saved as a [`Checkpoint`] (e.g. [`ParticleBedFeed::settled`]
+    /// of an earlier feed), with the configuration of `spec` (same time step).
+    pub fn from_checkpoint(
+        name: &str,
+        spec: &ParticleBedSpec,
+        checkpoint: Checkpoint,
+    ) -> Result<Self, DemError> {
+        let bed = DemBed::from_checkpoint(spec.config()?, checkpoint)?;
+        let mut feed = Self::from_bed(name, bed)?;
+        feed.set_trough(&spec.trough);
+        Ok(feed)
+    }
+
+    /// The settled bed (host frame), as [`ParticleBedFeed::save`] writes it.
+    pub fn settled(&self) -> &Checkpoint {
+        &self.settled
+    }
+
+    /// Use the periodic extent of `trough` (no effect for a trough with end walls): settled x
+    /// positions outside `[x_min, x_max)` are moved by whole periods into it (the built-in
+    /// integrator that settled the bed wraps into `[0, period)`), and every evaluation images the
+    /// particles over the host's extent.
+    fn set_trough(&mut self, trough: &Trough) {
+        let Some(period) = trough.period_m() else {
+            return;
+        };
+        let x_min = trough.x_min_m;
+        self.periodic = Some((x_min, period));
+        for k in 0..self.particles.len() {
+            self.settled.q[3 * k] = image(self.settled.q[3 * k], x_min, period);
+        }
+    }
+
+    /// `q` with the periodic images over the host's extent taken (or `q` itself).
+    fn imaged<'a>(
+        periodic: Option<(f64, f64)>,
+        buf: &'a mut Vec<f64>,
+        host: &HostState,
+        q: &'a [f64],
+    ) -> &'a [f64] {
+        let Some((x_min, period)) = periodic else {
+            return q;
+        };
+        buf.clear();
+        buf.extend_from_slice(q);
+        let start = host.position_m[0] + x_min;
+        for x in buf.iter_mut().step_by(3) {
+            *x = image(*x, start, period);
+        }
+        buf
     }
 
     /// A feed from a bed whose positions are in the host frame (host centre of mass at the
@@ -70,6 +130,7 @@ impl ParticleBedFeed {
         let settled = bed.checkpoint();
         let (config, particles, engine, _, _) = bed.into_parts();
         let n = particles.len();
+        let periodic = config.periodic_x_m.map(|p| (0.0, p));
         Ok(Self {
             name: name.to_string(),
             config,
@@ -82,15 +143,15 @@ impl ParticleBedFeed {
             placed: false,
             last_error: None,
             settle_report: None,
+            periodic,
+            imaged_q: Vec::new(),
         })
     }
 
     /// Load a feed saved by [`ParticleBedFeed::save`] with the configuration of `spec` (it must
     /// have the same time step): a sweep settles once and loads the bed for every run.
     pub fn load(name: &str, spec: &ParticleBedSpec, path: &Path) -> Result<Self, DemError> {
-        let cp = Checkpoint::load(path)?;
-        let bed = DemBed::from_checkpoint(spec.config()?, cp)?;
-        Self::from_bed(name, bed)
+        Self::from_checkpoint(name, spec, Checkpoint::load(path)?)
     }
 
     /// Save the settled bed (host frame, with its tangential history) to `path`.
@@ -137,6 +198,7 @@ impl ParticleBedFeed {
         if q.len() != 3 * self.particles.len() || !q.iter().all(|x| x.is_finite()) {
             return f64::NAN;
         }
+        let q = Self::imaged(self.periodic, &mut self.imaged_q, host, q);
         self.engine
             .elastic_energy(&self.config, &self.particles, &frame_of(host), q)
     }
@@ -168,11 +230,12 @@ impl ParticleBedFeed {
     ) -> Result<HostLoad, DemError> {
         self.place(host);
         self.config.gravity_m_s2 = gravity_m_s2;
+        let qi = Self::imaged(self.periodic, &mut self.imaged_q, host, q);
         let load = self.engine.evaluate(
             &self.config,
             &self.particles,
             &frame_of(host),
-            q,
+            qi,
             v,
             a,
             self.config.time_step_s,
@@ -273,6 +336,7 @@ impl FeedModel for ParticleBedFeed {
             };
         }
         self.place(host);
+        let q = Self::imaged(self.periodic, &mut self.imaged_q, host, q);
         let p = self.engine.power(
             &self.config,
             &self.particles,
@@ -303,6 +367,23 @@ impl FeedModel for ParticleBedFeed {
         self.particles.total_mass_kg()
     }
 
+    /// Mass-weighted mean of the particles' world positions as integrated (not imaged: with a
+    /// periodic trough its x drifts with the transported material, which gives the transport
+    /// velocity).
+    fn centre_of_mass(&self, q: &[f64]) -> Option<[f64; 2]> {
+        let p = &self.particles;
+        if q.len() != 3 * p.len() || p.is_empty() {
+            return None;
+        }
+        let mut c = [0.0; 2];
+        for k in 0..p.len() {
+            c[0] += p.mass_kg[k] * q[3 * k];
+            c[1] += p.mass_kg[k] * q[3 * k + 1];
+        }
+        let m = p.total_mass_kg();
+        Some([c[0] / m, c[1] / m])
+    }
+
     /// Period `2π sqrt(m / k)` of the lightest particle on the wall with the whole bed's weight
     /// on that contact (the stiffest a contact gets at rest).
     fn fastest_period_s(&self, gravity_m_s2: [f64; 2]) -> Option<f64> {
@@ -325,5 +406,16 @@ impl FeedModel for ParticleBedFeed {
         }
         let stiffness = law.loading_stiffness_n_m(hi.max(1e-12 * r), r);
         (stiffness > 0.0).then(|| 2.0 * std::f64::consts::PI * (m / stiffness).sqrt())
+    }
+}
+
+/// `x` moved by whole periods into `[start, start + period)`; unchanged (same bits) if it is
+/// already there.
+fn image(x: f64, start: f64, period: f64) -> f64 {
+    let rel = x - start;
+    if (0.0..period).contains(&rel) {
+        x
+    } else {
+        x - period * (rel / period).floor()
     }
 }

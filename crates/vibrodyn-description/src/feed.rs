@@ -23,6 +23,8 @@ pub enum FeedDescription {
     },
     /// The paper's layered column model (section 4, eqs. 7-9).
     Columns(ColumnsDescription),
+    /// A DEM particle bed (`vibrodyn-dem`).
+    ParticleBed(Box<ParticleBedDescription>),
 }
 
 impl FeedDescription {
@@ -31,6 +33,7 @@ impl FeedDescription {
         match self {
             FeedDescription::AddedMass { name, .. } => name,
             FeedDescription::Columns(c) => &c.name,
+            FeedDescription::ParticleBed(b) => &b.name,
         }
     }
 
@@ -39,6 +42,7 @@ impl FeedDescription {
         match self {
             FeedDescription::AddedMass { host, .. } => host,
             FeedDescription::Columns(c) => &c.host,
+            FeedDescription::ParticleBed(b) => &b.host,
         }
     }
 
@@ -47,6 +51,7 @@ impl FeedDescription {
         match self {
             FeedDescription::AddedMass { mass_kg, .. } => *mass_kg,
             FeedDescription::Columns(c) => c.mass_kg,
+            FeedDescription::ParticleBed(b) => b.mass_kg,
         }
     }
 }
@@ -87,4 +92,136 @@ pub enum MassSplit {
     /// Every layer of every column gets `mass / (columns * layers)`: a bed of uniform depth.
     #[default]
     Equal,
+}
+
+/// A DEM particle bed on a host's working surface (`model = "particle_bed"`): discs or in-plane
+/// spheres filled on a lattice over the surface and settled under gravity before the run, then
+/// integrated with the machine (`vibrodyn-dem`). Built by `vibrodyn_analysis::build_feeds`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParticleBedDescription {
+    /// Unique name (coordinates `<name>.p<k>.x`, `.y`, `.theta`).
+    pub name: String,
+    /// The body carrying the feed (the trough).
+    pub host: String,
+    /// Total feed mass, kg (> 0): the fewest particles whose masses reach it.
+    pub mass_kg: f64,
+    /// Extent of the working surface along the host's x axis, `[start, end]` m.
+    pub surface_extent_m: [f64; 2],
+    /// Height of the working surface (the floor) in the host frame, m.
+    #[serde(default)]
+    pub surface_y_m: f64,
+    /// End walls at both ends of the extent, or a periodic boundary of period `end - start`.
+    pub ends: BedEndsDescription,
+    /// Particle radii.
+    pub radii: RadiiDescription,
+    /// Shape, and so the mass and moment of inertia of a particle of a given radius.
+    pub particle: ParticleShapeDescription,
+    /// Contact laws of `vibrodyn-contact` for particle pairs (and the walls unless
+    /// `wall_contact` is given). Exactly one of `contact` and `lammps_granular`.
+    #[serde(default)]
+    pub contact: Option<ContactParameters>,
+    /// Contact laws for particle-wall contacts (default: `contact`); only with `contact`.
+    #[serde(default)]
+    pub wall_contact: Option<ContactParameters>,
+    /// The LAMMPS `pair granular` law (Hertz, Mindlin, Tsuji damping) for pairs and walls.
+    #[serde(default)]
+    pub lammps_granular: Option<LammpsGranularDescription>,
+    /// Seed of the radii and of the fill's lattice jitter (default 1).
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+    /// Time step, s, over which every evaluation advances the tangential contact history: the
+    /// machine integrator must take exactly this fixed step (the steady-state engine checks it).
+    pub time_step_s: f64,
+    /// Neighbour-list skin, m (default: 20 % of the largest radius).
+    #[serde(default)]
+    pub skin_m: Option<f64>,
+    /// Settling stops when the kinetic energy per mass is below this, J/kg (default 1e-7).
+    #[serde(default)]
+    pub settle_kinetic_energy_j_per_kg: Option<f64>,
+    /// File that caches the settled bed (relative paths from the working directory): it is
+    /// loaded if it was written for the same bed parameters, else the bed is filled, settled
+    /// and written there. Without it the settled bed is cached in memory for the process.
+    #[serde(default)]
+    pub checkpoint_path: Option<String>,
+}
+
+fn default_seed() -> u64 {
+    1
+}
+
+/// How a particle bed is closed along the trough.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum BedEndsDescription {
+    /// Vertical end walls at both ends of `surface_extent_m`.
+    Walls {
+        /// Height of the end walls above the surface, m (> 0).
+        height_m: f64,
+    },
+    /// Periodic along the trough: material leaving at one end enters at the other (an endless
+    /// trough; exact while the trough does not rotate).
+    Periodic,
+}
+
+/// Particle radii of a bed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "distribution", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RadiiDescription {
+    /// Uniform in `[min_m, max_m]` (drawn from the bed's `seed`).
+    Uniform {
+        /// Smallest radius, m (> 0).
+        min_m: f64,
+        /// Largest radius, m (>= min_m).
+        max_m: f64,
+    },
+    /// An explicit list, cycled.
+    List {
+        /// Radii, m (each > 0).
+        radii_m: Vec<f64>,
+    },
+}
+
+impl RadiiDescription {
+    /// The largest radius, m (NaN for an empty list).
+    pub fn max_radius_m(&self) -> f64 {
+        match self {
+            RadiiDescription::Uniform { max_m, .. } => *max_m,
+            RadiiDescription::List { radii_m } => radii_m.iter().copied().fold(f64::NAN, f64::max),
+        }
+    }
+}
+
+/// Particle shape: how mass and moment of inertia follow from the radius.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ParticleShapeDescription {
+    /// A disc (cylinder) of `thickness_m` across the trough: `m = rho pi r^2 t`, `I = m r^2/2`.
+    Disc {
+        /// Material density, kg/m^3 (> 0).
+        density_kg_m3: f64,
+        /// Thickness, m (> 0): the trough's width for a bed that fills it.
+        thickness_m: f64,
+    },
+    /// A sphere whose centre stays in the plane: `m = rho 4/3 pi r^3`, `I = 2/5 m r^2`.
+    Sphere {
+        /// Material density, kg/m^3 (> 0).
+        density_kg_m3: f64,
+    },
+}
+
+/// LAMMPS `pair_style granular hertz kn e tangential mindlin kt xgt mu damping tsuji`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LammpsGranularDescription {
+    /// Hertz coefficient `kn`, Pa (> 0).
+    pub kn_pa: f64,
+    /// Mindlin tangential coefficient `kt`, Pa (>= 0).
+    pub kt_pa: f64,
+    /// Restitution `e` of the Tsuji damping, in (0, 1].
+    pub restitution: f64,
+    /// Tangential damping as a multiple of the normal one (`xgt`, >= 0).
+    pub tangential_damping_ratio: f64,
+    /// Coulomb friction coefficient (>= 0).
+    pub friction_coefficient: f64,
 }

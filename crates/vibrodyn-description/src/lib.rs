@@ -50,7 +50,10 @@ pub use body::BodyDescription;
 pub use damping::DampingDescription;
 pub use error::DescriptionError;
 pub use excitation::{ExcitationDescription, ExcitationKind};
-pub use feed::{ColumnsDescription, FeedDescription, MassSplit};
+pub use feed::{
+    BedEndsDescription, ColumnsDescription, FeedDescription, LammpsGranularDescription, MassSplit,
+    ParticleBedDescription, ParticleShapeDescription, RadiiDescription,
+};
 pub use joint::{CoordinateSource, JointDescription, JointKind};
 pub use machine::{ExcitationFrequencyDescription, MachineDescription, MachineHeader, GROUND};
 pub use rotor::{DragDescription, MotorDescription, RotorDescription};

@@ -1,8 +1,9 @@
 //! The rules a machine description must satisfy, each reported with the key it concerns.
 
 use crate::{
-    CoordinateSource, DampingDescription, DescriptionError, ExcitationFrequencyDescription,
-    ExcitationKind, FeedDescription, JointKind, MachineDescription, SpringGeometryDescription,
+    BedEndsDescription, CoordinateSource, DampingDescription, DescriptionError,
+    ExcitationFrequencyDescription, ExcitationKind, FeedDescription, JointKind, MachineDescription,
+    ParticleBedDescription, ParticleShapeDescription, RadiiDescription, SpringGeometryDescription,
     GROUND,
 };
 use std::collections::HashSet;
@@ -304,6 +305,7 @@ pub(crate) fn validate(machine: &MachineDescription, origin: &str) -> Result<(),
                     ));
                 }
             }
+            FeedDescription::ParticleBed(bed) => particle_bed(&c, i, bed)?,
         }
     }
     let end_exists = |name: &str| name == GROUND || machine.body_index(name).is_some();
@@ -403,6 +405,141 @@ pub(crate) fn validate(machine: &MachineDescription, origin: &str) -> Result<(),
                     ))
                 }
             },
+        }
+    }
+    Ok(())
+}
+
+/// The rules of a `[[feed]] model = "particle_bed"` table.
+fn particle_bed(
+    c: &Checker,
+    i: usize,
+    bed: &ParticleBedDescription,
+) -> Result<(), DescriptionError> {
+    let key = |k: &str| format!("feed[{i}].{k}");
+    c.finite(key("surface_y_m"), bed.surface_y_m)?;
+    c.finite_pair(key("surface_extent_m"), bed.surface_extent_m)?;
+    let [a, b] = bed.surface_extent_m;
+    if a >= b {
+        return Err(c.fail(
+            key("surface_extent_m"),
+            format!("must be [start, end] with start < end (got [{a}, {b}])"),
+        ));
+    }
+    match &bed.radii {
+        RadiiDescription::Uniform { min_m, max_m } => {
+            c.positive(key("radii.min_m"), *min_m)?;
+            c.positive(key("radii.max_m"), *max_m)?;
+            if max_m < min_m {
+                return Err(c.fail(
+                    key("radii.max_m"),
+                    format!("must be at least radii.min_m = {min_m} (got {max_m})"),
+                ));
+            }
+        }
+        RadiiDescription::List { radii_m } => {
+            if radii_m.is_empty() {
+                return Err(c.fail(key("radii.radii_m"), "needs at least one radius"));
+            }
+            for (k, r) in radii_m.iter().enumerate() {
+                c.positive(format!("feed[{i}].radii.radii_m[{k}]"), *r)?;
+            }
+        }
+    }
+    match bed.particle {
+        ParticleShapeDescription::Disc {
+            density_kg_m3,
+            thickness_m,
+        } => {
+            c.positive(key("particle.density_kg_m3"), density_kg_m3)?;
+            c.positive(key("particle.thickness_m"), thickness_m)?;
+        }
+        ParticleShapeDescription::Sphere { density_kg_m3 } => {
+            c.positive(key("particle.density_kg_m3"), density_kg_m3)?
+        }
+    }
+    c.positive(key("time_step_s"), bed.time_step_s)?;
+    if let Some(skin) = bed.skin_m {
+        c.non_negative(key("skin_m"), skin)?;
+    }
+    if let Some(e) = bed.settle_kinetic_energy_j_per_kg {
+        c.positive(key("settle_kinetic_energy_j_per_kg"), e)?;
+    }
+    if let Some(path) = &bed.checkpoint_path {
+        if path.trim().is_empty() {
+            return Err(c.fail(key("checkpoint_path"), "must not be empty"));
+        }
+    }
+    let r_max = bed.radii.max_radius_m();
+    let skin = bed.skin_m.unwrap_or(0.2 * r_max);
+    let length = b - a;
+    match bed.ends {
+        BedEndsDescription::Walls { height_m } => {
+            c.positive(key("ends.height_m"), height_m)?;
+            if length <= 2.0 * r_max {
+                return Err(c.fail(
+                    key("surface_extent_m"),
+                    format!(
+                        "the surface ({length} m) must be longer than the largest particle \
+                         diameter ({} m)",
+                        2.0 * r_max
+                    ),
+                ));
+            }
+        }
+        BedEndsDescription::Periodic => {
+            let min = 2.0 * (2.0 * r_max + skin);
+            if length <= min {
+                return Err(c.fail(
+                    key("surface_extent_m"),
+                    format!(
+                        "a periodic bed must be longer ({length} m) than twice the neighbour \
+                         cutoff 2 (2 r_max + skin) = {min} m"
+                    ),
+                ));
+            }
+        }
+    }
+    match (&bed.contact, &bed.lammps_granular) {
+        (Some(_), Some(_)) | (None, None) => {
+            return Err(c.fail(
+                key("contact"),
+                "give exactly one of `contact` (vibrodyn-contact laws) and `lammps_granular`",
+            ))
+        }
+        (Some(law), None) => {
+            if let Err(e) = law.validate() {
+                return Err(c.fail(key("contact"), e.to_string()));
+            }
+        }
+        (None, Some(l)) => {
+            if bed.wall_contact.is_some() {
+                return Err(c.fail(
+                    key("wall_contact"),
+                    "only with `contact`: `lammps_granular` serves pairs and walls",
+                ));
+            }
+            c.positive(key("lammps_granular.kn_pa"), l.kn_pa)?;
+            c.non_negative(key("lammps_granular.kt_pa"), l.kt_pa)?;
+            if !(l.restitution > 0.0 && l.restitution <= 1.0) {
+                return Err(c.fail(
+                    key("lammps_granular.restitution"),
+                    format!("must be in (0, 1] (got {})", l.restitution),
+                ));
+            }
+            c.non_negative(
+                key("lammps_granular.tangential_damping_ratio"),
+                l.tangential_damping_ratio,
+            )?;
+            c.non_negative(
+                key("lammps_granular.friction_coefficient"),
+                l.friction_coefficient,
+            )?;
+        }
+    }
+    if let Some(law) = &bed.wall_contact {
+        if let Err(e) = law.validate() {
+            return Err(c.fail(key("wall_contact"), e.to_string()));
         }
     }
     Ok(())

@@ -179,6 +179,10 @@ fn shipped_examples_are_valid() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
     let mut n = 0;
     for entry in walk(&dir) {
+        // examples/control/ holds controller configs, not machines (checked by vibrodyn-control).
+        if entry.components().any(|c| c.as_os_str() == "control") {
+            continue;
+        }
         if entry.extension().is_some_and(|e| e == "toml") {
             MachineDescription::from_path(&entry).unwrap_or_else(|e| panic!("{e}"));
             n += 1;

@@ -14,6 +14,14 @@
 //! contact energy in this `delta`: `F cos(theta)` vertically on the layer, the opposite at `P_k`
 //! on the host plus the small torque `F sin(theta) (P_y - eta)`, so that the normal contact does
 //! no net work over a closed elastic cycle. Friction acts along the surface at `P_k`.
+//!
+//! A feed mass that changes in time ([`LayeredColumns::with_mass_profile`]): every layer's mass
+//! is scaled by `s(t) = m(t) / m_nominal`, and so is the contact stiffness (`k_H s(t)`); mass comes
+//! and goes at the layer's own velocity, so it brings no thrust (`d(m v)/dt = F + m' v` reduces to
+//! `m v' = F`). Every force on a layer (gravity, the normal law, Coulomb friction `mu N`) is then
+//! proportional to `s`, so the layers' accelerations are those of the nominal bed and their load
+//! on the host is `s` times the nominal one: contact frequencies and static overlaps do not depend
+//! on the mass, and a near-empty bed stays as easy to integrate as the full one.
 
 use crate::{FeedModel, FeedPower, HostLoad, HostState};
 use vibrodyn_contact::{
@@ -30,6 +38,68 @@ pub struct LayeredColumns {
     layer_mass_kg: Vec<f64>,
     contact: ContactParameters,
     states: Vec<ContactState>,
+    profile: Option<MassProfile>,
+    /// `m(t) / m_nominal` at the last evaluated time (1 without a profile).
+    scale: f64,
+}
+
+/// A feed mass that changes in time, kg: piecewise linear through `(t_s, mass_kg)` points,
+/// constant before the first and after the last (a step is two points at nearly the same time;
+/// inflow and discharge are the slopes).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MassProfile {
+    points: Vec<(f64, f64)>,
+}
+
+impl MassProfile {
+    /// The profile through `points`; `Err` names the rule broken: at least one point, finite
+    /// times strictly increasing, masses finite and `>= 0`.
+    pub fn new(points: Vec<(f64, f64)>) -> Result<Self, String> {
+        if points.is_empty() {
+            return Err("needs at least one (time, mass) point".into());
+        }
+        for (i, &(t, m)) in points.iter().enumerate() {
+            if !t.is_finite() {
+                return Err(format!("point {i}: the time must be finite (got {t})"));
+            }
+            if !(m.is_finite() && m >= 0.0) {
+                return Err(format!(
+                    "point {i}: the mass must be finite and >= 0 kg (got {m})"
+                ));
+            }
+            if i > 0 && t <= points[i - 1].0 {
+                return Err(format!(
+                    "point {i}: times must increase strictly (got {t} after {})",
+                    points[i - 1].0
+                ));
+            }
+        }
+        Ok(MassProfile { points })
+    }
+
+    /// The points `(t_s, mass_kg)`.
+    pub fn points(&self) -> &[(f64, f64)] {
+        &self.points
+    }
+
+    /// The largest mass of the profile, kg.
+    pub fn max_kg(&self) -> f64 {
+        self.points.iter().map(|p| p.1).fold(0.0, f64::max)
+    }
+
+    /// The mass at `t`, kg.
+    pub fn mass_kg(&self, t: f64) -> f64 {
+        let p = &self.points;
+        let i = p.partition_point(|q| q.0 <= t);
+        if i == 0 {
+            return p[0].1;
+        }
+        if i == p.len() {
+            return p[p.len() - 1].1;
+        }
+        let ((t0, m0), (t1, m1)) = (p[i - 1], p[i]);
+        m0 + (m1 - m0) * (t - t0) / (t1 - t0)
+    }
 }
 
 /// One evaluated contact.
@@ -70,6 +140,30 @@ impl LayeredColumns {
             layer_mass_kg,
             contact,
             states: vec![ContactState::default(); n],
+            profile: None,
+            scale: 1.0,
+        }
+    }
+
+    /// The same bed with a mass that follows `profile` in time (see the module notes: layer
+    /// masses and contact stiffness scaled together by `m(t) / m_nominal`, the nominal mass being
+    /// the sum of the layer masses given to [`LayeredColumns::new`], which must be positive).
+    pub fn with_mass_profile(mut self, profile: MassProfile) -> Self {
+        self.scale = profile.mass_kg(0.0) / self.nominal_mass_kg();
+        self.profile = Some(profile);
+        self
+    }
+
+    /// The sum of the layer masses given to [`LayeredColumns::new`], kg.
+    pub fn nominal_mass_kg(&self) -> f64 {
+        self.layer_mass_kg.iter().sum()
+    }
+
+    /// `m(t) / m_nominal` at `t` (1 without a mass profile).
+    pub fn mass_scale(&self, t: f64) -> f64 {
+        match &self.profile {
+            Some(p) => p.mass_kg(t) / self.nominal_mass_kg(),
+            None => 1.0,
         }
     }
 
@@ -204,7 +298,7 @@ impl FeedModel for LayeredColumns {
 
     fn evaluate(
         &mut self,
-        _t: f64,
+        t: f64,
         host: &HostState,
         gravity_m_s2: [f64; 2],
         q: &[f64],
@@ -244,6 +338,14 @@ impl FeedModel for LayeredColumns {
             a[2 * i] = a[2 * i] / m + gravity_m_s2[0];
             a[2 * i + 1] = a[2 * i + 1] / m + gravity_m_s2[1];
         }
+        if self.profile.is_some() {
+            // Masses and stiffness scaled together: the accelerations are the nominal bed's, the
+            // load on the host scales.
+            self.scale = self.mass_scale(t);
+            load.force_n[0] *= self.scale;
+            load.force_n[1] *= self.scale;
+            load.torque_n_m *= self.scale;
+        }
         load
     }
 
@@ -253,6 +355,8 @@ impl FeedModel for LayeredColumns {
             p.contact_w += ct.force.normal * ct.overlap_rate;
             p.friction_w -= ct.force.tangential * ct.slip;
         });
+        p.contact_w *= self.scale;
+        p.friction_w *= self.scale;
         p
     }
 
@@ -264,15 +368,18 @@ impl FeedModel for LayeredColumns {
                 let (x, y, vx, vy) = (q[2 * i], q[2 * i + 1], v[2 * i], v[2 * i + 1]);
                 0.5 * m * (vx * vx + vy * vy) - m * (gravity_m_s2[0] * x + gravity_m_s2[1] * y)
             })
-            .sum()
+            .sum::<f64>()
+            * self.scale
     }
 
+    /// The mass at the last evaluated time with a mass profile (the layers scale together, so
+    /// the centre of mass and the motion do not depend on it).
     fn mass_kg(&self) -> f64 {
-        self.layer_mass_kg.iter().sum()
+        self.nominal_mass_kg() * self.scale
     }
 
     fn centre_of_mass(&self, q: &[f64]) -> Option<[f64; 2]> {
-        let m: f64 = self.mass_kg();
+        let m: f64 = self.nominal_mass_kg();
         let mut c = [0.0; 2];
         for (i, mi) in self.layer_mass_kg.iter().enumerate() {
             c[0] += mi * q[2 * i];
@@ -281,17 +388,37 @@ impl FeedModel for LayeredColumns {
         Some([c[0] / m, c[1] / m])
     }
 
+    /// The shortest of: the elastic contact period `2 pi sqrt(m / k_t)` at the static overlap,
+    /// and `2 pi / rate` for the two first-order rates of the regularised laws, the friction band
+    /// `mu W / (v_eps m)` and the regularised branch switch of eq. (7), `(1 - R^2) W / (2 v_r m)`
+    /// (these, not the elastic contact, limit explicit steps of the loaded feeder).
     fn fastest_period_s(&self, gravity_m_s2: [f64; 2]) -> Option<f64> {
+        use vibrodyn_contact::{NormalLaw, TangentialLaw};
         let g = gravity_m_s2[0].hypot(gravity_m_s2[1]);
+        let two_pi = 2.0 * std::f64::consts::PI;
         let mut best: Option<f64> = None;
+        let mut keep = |period: f64| {
+            if period.is_finite() && period > 0.0 {
+                best = Some(best.map_or(period, |b: f64| b.min(period)));
+            }
+        };
         for k in 0..self.columns_x_m.len() {
             for j in 0..self.layers {
                 let m = self.layer_mass_kg[self.layer_index(k, j)];
-                let delta = self.static_overlap(self.weight_on(k, j, g).max(1e-9));
+                let w = self.weight_on(k, j, g).max(1e-9);
+                let delta = self.static_overlap(w);
                 let stiffness = self.contact.normal.tangent_stiffness(delta);
                 if stiffness > 0.0 {
-                    let period = 2.0 * std::f64::consts::PI * (m / stiffness).sqrt();
-                    best = Some(best.map_or(period, |b: f64| b.min(period)));
+                    keep(two_pi * (m / stiffness).sqrt());
+                }
+                if let TangentialLaw::RegularisedCoulomb(f) = &self.contact.tangential {
+                    keep(two_pi / f.regularisation_rate(w, m));
+                }
+                if let NormalLaw::HertzStajerman(h) = &self.contact.normal {
+                    if h.rate_regularisation > 0.0 {
+                        let r2 = h.restitution * h.restitution;
+                        keep(two_pi * 2.0 * h.rate_regularisation * m / ((1.0 - r2) * w));
+                    }
                 }
             }
         }

@@ -297,6 +297,78 @@ impl SecondOrderSystem for FedMachine<'_> {
             .map(|a| a.feed.coordinate_name(i - a.offset))
     }
 
+    /// Divergence limit on `|q_i|`.
+    ///
+    /// - Machine translations: the machine's size `R = max(1 m, largest distance of a named body
+    ///   point from its body's centre of mass)` (4 m for the paper's feeder, whose frame carries
+    ///   its coil springs at +-4 m). Machine coordinates are displacements from the description's
+    ///   placement (millimetres of vibration, centimetres of static deflection): a body that has
+    ///   moved by the size of its machine has left its suspension.
+    /// - Machine rotations: the run options' default (`None`): rotor angles grow without bound.
+    /// - Feed coordinates: the default (`None`): feed is transported along the trough, so its
+    ///   coordinates along the surface grow without bound in a long run, and which feed
+    ///   coordinate is vertical is not known generically. A contact blow-up shows in the
+    ///   velocities first, which are limited ([`velocity_scale`](Self::velocity_scale)).
+    fn position_scale(&self, i: usize) -> Option<f64> {
+        match self.model.coordinates().get(i) {
+            Some(c) if c.kind == vibrodyn_mbs::CoordinateKind::Translation => Some(
+                self.model
+                    .bodies()
+                    .iter()
+                    .flat_map(|b| b.points.iter().map(|(_, p)| p[0].hypot(p[1])))
+                    .fold(1.0, f64::max),
+            ),
+            _ => None,
+        }
+    }
+
+    /// Divergence limit on `|v_i|`: for every translational coordinate, of the machine and of
+    /// the feeds, `V = max(10 m/s, 2 sqrt(2 |g| R))`, twice the speed that throws a body as high
+    /// as the machine is large (`R` as in [`position_scale`](Self::position_scale); 17.7 m/s for
+    /// the paper's feeder, whose trough moves at about 0.2 m/s). No vibratory machine or its
+    /// feed moves at that speed; a stiff contact integrated with too large a step ejects its
+    /// layer far faster (`tests/divergence.rs`), which the default limit (`1e6` times the initial
+    /// speed) lets through.
+    ///
+    /// A feed coordinate counts as translational if its initial velocity follows a unit
+    /// translation velocity of the host one to one ([`FeedModel::initial_state`] probed with the
+    /// host moving along x and along y); the others (angles of DEM particles, say) and the
+    /// machine's rotations (rotors spin at 100 rad/s and more) keep the default limit.
+    fn velocity_scale(&self, i: usize) -> Option<f64> {
+        let n = self.model.dof();
+        let g = self.model.gravity();
+        let r = self
+            .model
+            .bodies()
+            .iter()
+            .flat_map(|b| b.points.iter().map(|(_, p)| p[0].hypot(p[1])))
+            .fold(1.0, f64::max);
+        let limit = (2.0 * (2.0 * g[0].hypot(g[1]) * r).sqrt()).max(10.0);
+        if i < n {
+            return match self.model.coordinates().get(i) {
+                Some(c) if c.kind == vibrodyn_mbs::CoordinateKind::Translation => Some(limit),
+                _ => None,
+            };
+        }
+        let a = self
+            .feeds
+            .iter()
+            .find(|a| i >= a.offset && i < a.offset + a.feed.dof())?;
+        let j = i - a.offset;
+        let host = |velocity_m_s: [f64; 2]| HostState {
+            position_m: [0.0, 0.0],
+            angle_rad: 0.0,
+            velocity_m_s,
+            angular_velocity_rad_s: 0.0,
+        };
+        let (_, v0) = a.feed.initial_state(&host([0.0, 0.0]), g);
+        let translational = [[1.0, 0.0], [0.0, 1.0]].into_iter().any(|u| {
+            let (_, v1) = a.feed.initial_state(&host(u), g);
+            matches!((v1.get(j), v0.get(j)), (Some(x1), Some(x0)) if (x1 - x0 - 1.0).abs() < 1e-9)
+        });
+        translational.then_some(limit)
+    }
+
     fn fastest_period(&self) -> Option<f64> {
         let g = self.model.gravity();
         self.feeds

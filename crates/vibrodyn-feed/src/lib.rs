@@ -16,6 +16,6 @@ mod fed_machine;
 mod feed_model;
 
 pub use build::{build_machine, FeedError};
-pub use columns::LayeredColumns;
+pub use columns::{LayeredColumns, MassProfile};
 pub use fed_machine::{FedMachine, PowerReport, Probe};
 pub use feed_model::{FeedModel, FeedPower, HostLoad, HostState};

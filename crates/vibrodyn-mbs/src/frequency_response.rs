@@ -1,7 +1,7 @@
 //! One description, both analyses: the linear frequency-response model of any machine
 //! description (lumped directly; multibody by static equilibrium and linearization).
 
-use crate::{EquilibriumOptions, Model, ModelError, SimulationError};
+use crate::{EquilibriumOptions, Linearization, Model, ModelError, SimulationError};
 use vibrodyn_description::{CoordinateSource, FeedDescription, MachineDescription};
 use vibrodyn_harmonic::LinearModel;
 
@@ -47,21 +47,40 @@ pub fn linear_model(machine: &MachineDescription) -> Result<LinearModel, Analysi
             });
         }
     }
-    // A column feed enters the frequency response as added mass (the linear limit of a feed that
-    // stays in contact and slides freely along the surface).
+    Ok(linearize_description(machine)?.linearization.linear)
+}
+
+/// A multibody description linearized about its static equilibrium.
+#[derive(Debug)]
+pub struct LinearizedDescription {
+    /// The compiled model (feeds other than added mass replaced by added mass).
+    pub model: Model,
+    /// Static equilibrium, rotor angles held at 0.
+    pub q_eq: Vec<f64>,
+    /// Drive coordinates (index, speed ratio): every rotor that owns its angle.
+    pub drives: Vec<(usize, f64)>,
+    /// The linearization about `q_eq` with the drives turning.
+    pub linearization: Linearization,
+}
+
+/// Compiles `machine` with every feed as added mass on its host (the linear limit of a feed
+/// that stays in contact and slides freely along the surface), finds its static equilibrium with
+/// the rotor angles held, and linearizes it with the own-coordinate rotors turning.
+pub fn linearize_description(
+    machine: &MachineDescription,
+) -> Result<LinearizedDescription, AnalysisError> {
     let mut machine = machine.clone();
     for feed in &mut machine.feeds {
-        if let FeedDescription::Columns(c) = feed {
+        if !matches!(feed, FeedDescription::AddedMass { .. }) {
             *feed = FeedDescription::AddedMass {
-                name: c.name.clone(),
-                host: c.host.clone(),
-                mass_kg: c.mass_kg,
+                name: feed.name().to_string(),
+                host: feed.host().to_string(),
+                mass_kg: feed.mass_kg(),
                 surface_angle_rad: 0.0,
             };
         }
     }
-    let machine = &machine;
-    let model = Model::from_description(machine)?;
+    let model = Model::from_description(&machine)?;
     let drives: Vec<(usize, f64)> = machine
         .rotors
         .iter()
@@ -74,5 +93,11 @@ pub fn linear_model(machine: &MachineDescription) -> Result<LinearModel, Analysi
         ..Default::default()
     };
     let q_eq = model.static_equilibrium(0.0, &vec![0.0; model.dof()], &options)?;
-    Ok(model.linearize(0.0, &q_eq, &drives).linear)
+    let linearization = model.linearize(0.0, &q_eq, &drives);
+    Ok(LinearizedDescription {
+        model,
+        q_eq,
+        drives,
+        linearization,
+    })
 }

@@ -40,7 +40,9 @@ pub use elements::{Eval, ForceElement};
 pub use energy::EnergyReport;
 pub use equilibrium::EquilibriumOptions;
 pub use error::{ModelError, SimulationError};
-pub use frequency_response::{linear_model, AnalysisError};
+pub use frequency_response::{
+    linear_model, linearize_description, AnalysisError, LinearizedDescription,
+};
 pub use joint::{CoordinateKind, JointMotion, JointSpec, Ref};
 pub use kinematics::{BodyKinematics, Kinematics};
 pub use linearize::Linearization;

@@ -1,5 +1,6 @@
 //! One module per subcommand.
 
+mod control;
 mod harmonic;
 mod merge;
 mod run;
@@ -17,6 +18,7 @@ pub fn run(args: Cli) -> Result<(), CliError> {
         Command::Sweep(a) => sweep::run(&a),
         Command::Tune(a) => tune::run(&a),
         Command::Merge(a) => merge::run(&a),
+        Command::Control(a) => control::run(&a),
     }
 }
 

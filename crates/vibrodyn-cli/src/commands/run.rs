@@ -2,29 +2,12 @@
 
 use crate::cli::RunArgs;
 use crate::error::CliError;
-use vibrodyn_analysis::{steady_state, Settings, SteadyState, SteadyStateOptions};
+use vibrodyn_analysis::{steady_state, Settings, SteadyState};
 use vibrodyn_description::MachineDescription;
 
 /// Runs the command.
 pub fn run(args: &RunArgs) -> Result<(), CliError> {
-    if !(args.max_time.is_finite() && args.max_time > 0.0) {
-        return Err(CliError::Argument {
-            flag: "max-time",
-            rule: format!("must be positive (got {})", args.max_time),
-        });
-    }
-    if !(args.min_time.is_finite() && args.min_time >= 0.0 && args.min_time <= args.max_time) {
-        return Err(CliError::Argument {
-            flag: "min-time",
-            rule: format!("must be between 0 and --max-time (got {})", args.min_time),
-        });
-    }
-    if !(args.tolerance.is_finite() && args.tolerance > 0.0) {
-        return Err(CliError::Argument {
-            flag: "tolerance",
-            rule: format!("must be positive (got {})", args.tolerance),
-        });
-    }
+    let options = crate::commands::sweep::steady_options(&args.steady)?;
     let machine = MachineDescription::from_path(&args.model)?;
     let settings = Settings {
         synchronous_speed_rad_s: args.synchronous_speed,
@@ -33,13 +16,6 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         throw: args.throw,
     };
     let machine = settings.apply(&machine)?;
-    let options = SteadyStateOptions {
-        scheme: args.scheme.clone(),
-        max_s: args.max_time,
-        settle_min_s: args.min_time,
-        tolerance: args.tolerance,
-        ..Default::default()
-    };
     let result = steady_state(&machine, &options)?;
     print!("{}", table(&machine, &result));
     if let Some(path) = &args.json {

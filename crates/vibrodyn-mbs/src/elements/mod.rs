@@ -14,7 +14,7 @@ mod spring_damper;
 
 pub use bearing_drag::BearingDrag;
 pub use harmonic_force::HarmonicForce;
-pub use kloss_motor::{KlossMotor, StallSpeed};
+pub use kloss_motor::{KlossMotor, SpeedCommand, StallSpeed};
 pub use spring_damper::{Attachment, SpringDamper, SpringGeometry};
 
 use crate::model::{Body, CoordinateInfo};

@@ -1,0 +1,79 @@
+//! `vibrodyn control`: a machine with a varying feed under a frequency-inverter controller, one
+//! CSV row per control step.
+
+use crate::cli::ControlArgs;
+use crate::error::CliError;
+use vibrodyn_control::{prepare, simulate, ControlConfig};
+use vibrodyn_description::MachineDescription;
+
+/// The CSV header (SI units).
+pub const HEADER: &str = "t_s,dt_s,feed_mass_kg,mass_estimate_kg,supply_rad_s,next_target_rad_s,operating_point_rad_s,rotor_speed_rad_s,foundation_force_N,signal,static_load_N,transport_velocity_m_s";
+
+/// Runs the command.
+pub fn run(args: &ControlArgs) -> Result<(), CliError> {
+    let machine = MachineDescription::from_path(&args.model)?;
+    let text =
+        std::fs::read_to_string(&args.config).map_err(|e| CliError::input(&args.config, e))?;
+    let config = ControlConfig::from_toml(&text).map_err(|e| CliError::input(&args.config, e))?;
+    let prepared = prepare(&machine, &config)?;
+    eprintln!(
+        "eccentricity {:.5} m; natural frequencies {:?} rad/s",
+        prepared.eccentricity_m,
+        prepared
+            .natural_frequencies_rad_s
+            .iter()
+            .map(|w| (w * 100.0).round() / 100.0)
+            .collect::<Vec<_>>()
+    );
+    let result = simulate(&prepared, |r| {
+        if args.verbose {
+            eprintln!(
+                "t {:7.2} s  mass {:6.1} kg (est. {:6.1})  supply {:8.3}  rotor {:8.3}  force {:8.2} N",
+                r.t_s,
+                r.feed_mass_kg,
+                r.mass_estimate_kg,
+                r.supply_rad_s,
+                r.rotor_speed_rad_s,
+                r.foundation_force_n
+            );
+        }
+    })?;
+    let mut csv = String::from(HEADER);
+    csv.push('\n');
+    for r in &result.rows {
+        let tv = r
+            .transport_velocity_m_s
+            .map_or(String::new(), |v| v.to_string());
+        csv.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            r.t_s,
+            r.dt_s,
+            r.feed_mass_kg,
+            r.mass_estimate_kg,
+            r.supply_rad_s,
+            r.next_target_rad_s,
+            r.operating_point_rad_s,
+            r.rotor_speed_rad_s,
+            r.foundation_force_n,
+            r.signal,
+            r.static_load_n,
+            tv
+        ));
+    }
+    super::write_atomically(&args.out, csv.as_bytes())?;
+    if let Some(path) = &args.json {
+        let json = serde_json::to_string_pretty(&result).map_err(|e| CliError::output(path, e))?;
+        super::write_atomically(path, json.as_bytes())?;
+    }
+    let end = result.rows.last().map_or(0.0, |r| r.t_s);
+    let mean_force = result
+        .mean(0.0, end, |r| Some(r.foundation_force_n))
+        .unwrap_or(f64::NAN);
+    println!(
+        "{} control steps, {end:.2} s simulated; mean foundation force {mean_force:.2} N; final supply {:.3} rad/s; stall guard trips {}",
+        result.rows.len(),
+        result.rows.last().map_or(f64::NAN, |r| r.supply_rad_s),
+        result.guard_trips
+    );
+    Ok(())
+}

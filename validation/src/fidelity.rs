@@ -1,0 +1,441 @@
+//! Feed-model fidelity: the paper's feeder (`examples/feeder_frahm.toml`) at 800 kg and K = 1.4
+//! and 2.2 with no feed, the feed as added mass, the layered columns and a DEM particle bed
+//! (`examples/feeder_frahm_particle_bed.toml`): foundation force against the excitation
+//! frequency, the frequency of minimum force beside eq. (11), transport velocity and cost.
+
+use crate::report::{write_csv, StudyResult, Table};
+use rayon::prelude::*;
+use std::fmt::Write as _;
+use std::path::Path;
+use std::time::Instant;
+use vibrodyn_analysis::{
+    build_feeds, frahm_estimates, run_point, Settings, SteadyState, SteadyStateOptions,
+};
+use vibrodyn_description::{FeedDescription, MachineDescription};
+use vibrodyn_plot::{LinePlot, Series};
+
+/// Feed mass, kg.
+const MASS_KG: f64 = 800.0;
+/// Throw coefficients.
+const THROWS: [f64; 2] = [1.4, 2.2];
+/// Supply speeds, rad/s: 7 points over 100..108.
+const SUPPLY: [f64; 7] = [100.0, 101.5, 103.0, 104.0, 105.0, 106.5, 108.0];
+/// The point whose cost is measured alone (no other run in parallel).
+const COST_POINT: (f64, f64) = (1.4, 104.0);
+/// Longest simulated time of a DEM point, s (the bed's windows scatter by more than the
+/// engine's tolerance; see the report).
+const DEM_MAX_S: f64 = 8.0;
+
+/// One feed model of the comparison.
+struct Variant {
+    name: &'static str,
+    machine: MachineDescription,
+    options: SteadyStateOptions,
+}
+
+#[derive(Debug)]
+struct Point {
+    variant: usize,
+    throw: f64,
+    result: Result<(SteadyState, f64), String>,
+}
+
+fn minimum(curve: &[(f64, f64)]) -> Option<(f64, f64, bool)> {
+    let (i, _) = curve
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))?;
+    if i == 0 || i + 1 == curve.len() {
+        return Some((curve[i].0, curve[i].1, false));
+    }
+    let ((x0, y0), (x1, y1), (x2, y2)) = (curve[i - 1], curve[i], curve[i + 1]);
+    let d = (x0 - x1) * (x0 - x2) * (x1 - x2);
+    let a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
+    let b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
+    let c = y1 - a * x1 * x1 - b * x1;
+    if a <= 0.0 {
+        return Some((x1, y1, true));
+    }
+    let xv = -b / (2.0 * a);
+    Some((xv, a * xv * xv + b * xv + c, true))
+}
+
+fn variants(examples: &Path) -> StudyResult<Vec<Variant>> {
+    let columns = MachineDescription::from_path(examples.join("feeder_frahm.toml"))?;
+    let bed = MachineDescription::from_path(examples.join("feeder_frahm_particle_bed.toml"))?;
+    let mut none = columns.clone();
+    none.feeds.clear();
+    let mut added = columns.clone();
+    added.feeds = vec![FeedDescription::AddedMass {
+        name: "feed".into(),
+        host: "trough".into(),
+        mass_kg: MASS_KG,
+        surface_angle_rad: 0.0,
+    }];
+    let default = SteadyStateOptions::default();
+    let dem = SteadyStateOptions {
+        max_s: DEM_MAX_S,
+        ..SteadyStateOptions::default()
+    };
+    Ok(vec![
+        Variant {
+            name: "no feed",
+            machine: none,
+            options: default.clone(),
+        },
+        Variant {
+            name: "added mass",
+            machine: added,
+            options: default.clone(),
+        },
+        Variant {
+            name: "columns",
+            machine: columns,
+            options: default,
+        },
+        Variant {
+            name: "DEM bed",
+            machine: bed,
+            options: dem,
+        },
+    ])
+}
+
+fn settings(variant: &Variant, throw: f64, supply: f64) -> Settings {
+    Settings {
+        synchronous_speed_rad_s: Some(supply),
+        feed_mass_kg: (!variant.machine.feeds.is_empty()).then_some(MASS_KG),
+        throw: Some(throw),
+        eccentricity_m: None,
+    }
+}
+
+/// Runs the study; returns a one-line summary.
+pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
+    let vs = variants(examples)?;
+    let dem = vs
+        .iter()
+        .position(|v| v.name == "DEM bed")
+        .ok_or("no DEM variant")?;
+    // Fill and settle the bed once (it is cached in memory for every run below).
+    let start = Instant::now();
+    let mut settled = vs[dem].machine.clone();
+    for f in &mut settled.feeds {
+        if let FeedDescription::ParticleBed(b) = f {
+            b.mass_kg = MASS_KG;
+        }
+    }
+    let feeds = build_feeds(&settled)?;
+    let settle_s = start.elapsed().as_secs_f64();
+    let particles = feeds.first().map(|f| f.1.dof() / 3).unwrap_or(0);
+    let bed_mass = feeds.first().map(|f| f.1.mass_kg()).unwrap_or(0.0);
+    drop(feeds);
+
+    let grid: Vec<(usize, f64, f64)> = (0..vs.len())
+        .flat_map(|v| {
+            THROWS
+                .iter()
+                .flat_map(move |&k| SUPPLY.iter().map(move |&w| (v, k, w)))
+        })
+        .collect();
+    let sweep_start = Instant::now();
+    let points: Vec<Point> = grid
+        .par_iter()
+        .map(|&(v, throw, supply)| {
+            let t = Instant::now();
+            let r = run_point(
+                &vs[v].machine,
+                &settings(&vs[v], throw, supply),
+                &vs[v].options,
+            );
+            Point {
+                variant: v,
+                throw,
+                result: r
+                    .map(|r| (r, t.elapsed().as_secs_f64()))
+                    .map_err(|e| e.to_string()),
+            }
+        })
+        .collect();
+    let sweep_s = sweep_start.elapsed().as_secs_f64();
+
+    // Cost: each model's point at COST_POINT alone (nothing else running in this process).
+    let mut costs = Vec::new();
+    for v in &vs {
+        let t = Instant::now();
+        let r = run_point(
+            &v.machine,
+            &settings(v, COST_POINT.0, COST_POINT.1),
+            &v.options,
+        )?;
+        let wall = t.elapsed().as_secs_f64();
+        costs.push((wall, r.simulated_s));
+    }
+
+    let est = frahm_estimates(&vs[2].machine, Some(MASS_KG))?;
+    let est0 = frahm_estimates(&vs[0].machine, None)?;
+    let mut md = String::new();
+    let _ = writeln!(md, "# Feed-model fidelity\n");
+    let _ = writeln!(
+        md,
+        "Generated by `cargo run --release -p vibrodyn-validation -- fidelity`. The feeder of \
+         `examples/feeder_frahm.toml` (the paper's Fig. 5 machine) at {MASS_KG} kg of feed and \
+         K = 1.4 and 2.2 (eccentricity scaled so that the linear response with the feed as \
+         added mass has that K at the supply speed), supply speeds {SUPPLY:?} rad/s, four feed \
+         models: none (the trough alone; its K target uses the machine without feed), added \
+         mass (a body on a prismatic joint along the surface, eq. 11's model), the paper's \
+         layered columns (5 x 4 layers) and a DEM bed (`examples/feeder_frahm_particle_bed.toml`: \
+         {particles} discs, {bed_mass:.1} kg, radii 3.0-3.5 cm, 0.5 m thick, 2500 kg/m^3, \
+         periodic 4 m trough, the columns' contact laws plus a Cundall-Strack spring). Steady \
+         states by the engine of docs/steady-state.md, RK4 at 2.5e-5 s; the DEM points stop at \
+         {DEM_MAX_S} s of simulated time if their windows do not agree within 2e-3.\n"
+    );
+    let _ = writeln!(
+        md,
+        "Eq. (11) at {MASS_KG} kg: {:.3} rad/s; eq. (13) (no feed): {:.3} rad/s. The DEM bed was \
+         filled and settled once in {settle_s:.1} s of wall time and reused by every DEM point. \
+         The sweep ({} points, 2 rayon threads) took {sweep_s:.0} s.\n",
+        est.eq11_rad_s,
+        est0.eq13_rad_s,
+        grid.len()
+    );
+    let mut table = Table::new(&[
+        "model",
+        "K",
+        "min at [rad/s]",
+        "min - eq. 11 [rad/s]",
+        "min force [N]",
+        "simulated K at min",
+        "transport at min [m/s]",
+        "converged",
+    ]);
+    let mut csv_cols: Vec<Vec<f64>> = vec![Vec::new(); 9];
+    for (vi, v) in vs.iter().enumerate() {
+        for &k in &THROWS {
+            let mut pts: Vec<&SteadyState> = points
+                .iter()
+                .filter(|p| p.variant == vi && p.throw == k)
+                .filter_map(|p| p.result.as_ref().ok().map(|r| &r.0))
+                .collect();
+            pts.sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
+            let curve: Vec<(f64, f64)> = pts
+                .iter()
+                .map(|r| (r.omega_rad_s, r.foundation_force_n))
+                .collect();
+            let conv = pts.iter().filter(|r| r.converged).count();
+            for r in &pts {
+                for (c, x) in csv_cols.iter_mut().zip([
+                    vi as f64,
+                    k,
+                    r.omega_rad_s,
+                    r.foundation_force_n,
+                    r.throw,
+                    r.transport_velocity_m_s.unwrap_or(f64::NAN),
+                    r.simulated_s,
+                    if r.converged { 1.0 } else { 0.0 },
+                    r.history.len() as f64,
+                ]) {
+                    c.push(x);
+                }
+            }
+            let near = |w: f64| {
+                pts.iter()
+                    .min_by(|a, b| {
+                        (a.omega_rad_s - w)
+                            .abs()
+                            .total_cmp(&(b.omega_rad_s - w).abs())
+                    })
+                    .copied()
+            };
+            match minimum(&curve) {
+                Some((w, f, interior)) => {
+                    let at = near(w);
+                    table.row(vec![
+                        v.name.into(),
+                        format!("{k}"),
+                        format!("{w:.2}{}", if interior { "" } else { " (grid end)" }),
+                        format!("{:+.2}", w - est.eq11_rad_s),
+                        format!("{f:.1}"),
+                        at.map_or("-".into(), |r| format!("{:.3}", r.throw)),
+                        at.and_then(|r| r.transport_velocity_m_s)
+                            .map_or("-".into(), |t| format!("{t:.3}")),
+                        format!("{conv}/{}", SUPPLY.len()),
+                    ]);
+                }
+                None => table.row(vec![
+                    v.name.into(),
+                    format!("{k}"),
+                    "failed".into(),
+                    "-".into(),
+                    "-".into(),
+                    "-".into(),
+                    "-".into(),
+                    format!("0/{}", SUPPLY.len()),
+                ]),
+            }
+        }
+    }
+    let _ = writeln!(md, "## Frequency of minimum force\n");
+    let _ = writeln!(
+        md,
+        "The vertex of the parabola through the grid minimum and its neighbours (rotor speed on \
+         the x axis).\n\n{}",
+        table.markdown()
+    );
+    let failures: Vec<String> = points
+        .iter()
+        .filter_map(|p| {
+            p.result
+                .as_ref()
+                .err()
+                .map(|e| format!("- {} K = {}: {e}", vs[p.variant].name, p.throw))
+        })
+        .collect();
+    if !failures.is_empty() {
+        let _ = writeln!(md, "Failed points:\n\n{}\n", failures.join("\n"));
+    }
+
+    let _ = writeln!(md, "## Foundation force and transport, every point\n");
+    let mut all = Table::new(&[
+        "model",
+        "K",
+        "rotor speed [rad/s]",
+        "force [N]",
+        "simulated K",
+        "transport [m/s]",
+        "simulated [s]",
+        "last two windows' force [N]",
+        "converged",
+    ]);
+    for (vi, v) in vs.iter().enumerate() {
+        for p in points.iter().filter(|p| p.variant == vi) {
+            if let Ok((r, _)) = &p.result {
+                let h = &r.history;
+                let last2 = if h.len() >= 2 {
+                    format!("{:.1}, {:.1}", h[h.len() - 2].1, h[h.len() - 1].1)
+                } else {
+                    "-".into()
+                };
+                all.row(vec![
+                    v.name.into(),
+                    format!("{}", p.throw),
+                    format!("{:.3}", r.omega_rad_s),
+                    format!("{:.1}", r.foundation_force_n),
+                    format!("{:.3}", r.throw),
+                    r.transport_velocity_m_s
+                        .map_or("-".into(), |t| format!("{t:.4}")),
+                    format!("{:.1}", r.simulated_s),
+                    last2,
+                    format!("{}", r.converged),
+                ]);
+            }
+        }
+    }
+    let _ = writeln!(md, "{}", all.markdown());
+
+    let _ = writeln!(md, "## Cost\n");
+    let mut cost = Table::new(&[
+        "model",
+        "wall [s]",
+        "simulated [s]",
+        "wall s per simulated s",
+        "relative to no feed",
+    ]);
+    let base = costs[0].0 / costs[0].1;
+    for (v, &(wall, sim)) in vs.iter().zip(&costs) {
+        cost.row(vec![
+            v.name.into(),
+            format!("{wall:.2}"),
+            format!("{sim:.2}"),
+            format!("{:.3}", wall / sim),
+            format!("{:.1}", wall / sim / base),
+        ]);
+    }
+    let _ = writeln!(
+        md,
+        "Each model's point at K = {}, supply {} rad/s, run alone after the sweep (one thread of \
+         work; timed with `Instant` around `run_point`, the DEM bed already settled). The \
+         machine is a shared 2-core VM, so expect +-20 %.\n\n{}",
+        COST_POINT.0,
+        COST_POINT.1,
+        cost.markdown()
+    );
+
+    for &k in &THROWS {
+        let mut plot = LinePlot::new(
+            format!("Foundation force, {MASS_KG} kg, K = {k}"),
+            "excitation frequency (rotor speed) [rad/s]",
+            "foundation force [N]",
+        )
+        .log_y(true)
+        .marker(est.eq11_rad_s, format!("eq. 11: {:.2}", est.eq11_rad_s));
+        let mut tplot = LinePlot::new(
+            format!("Transport velocity, {MASS_KG} kg, K = {k}"),
+            "excitation frequency (rotor speed) [rad/s]",
+            "transport velocity [m/s]",
+        );
+        for (vi, v) in vs.iter().enumerate() {
+            let mut c: Vec<(f64, f64, Option<f64>)> = points
+                .iter()
+                .filter(|p| p.variant == vi && p.throw == k)
+                .filter_map(|p| p.result.as_ref().ok())
+                .map(|(r, _)| {
+                    (
+                        r.omega_rad_s,
+                        r.foundation_force_n,
+                        r.transport_velocity_m_s,
+                    )
+                })
+                .collect();
+            c.sort_by(|a, b| a.0.total_cmp(&b.0));
+            if c.is_empty() {
+                continue;
+            }
+            plot = plot
+                .series(Series::new(v.name, c.iter().map(|p| (p.0, p.1)).collect()).with_markers());
+            let t: Vec<(f64, f64)> = c.iter().filter_map(|p| p.2.map(|t| (p.0, t))).collect();
+            if !t.is_empty() {
+                tplot = tplot.series(Series::new(v.name, t).with_markers());
+            }
+        }
+        let tag = format!("{}", (k * 10.0).round() as i64);
+        plot.render_png(&out.join(format!("fidelity_force_K{tag}.png")), (1400, 900))?;
+        tplot.render_png(
+            &out.join(format!("fidelity_transport_K{tag}.png")),
+            (1400, 900),
+        )?;
+        let _ = writeln!(
+            md,
+            "![force K = {k}](fidelity_force_K{tag}.png)\n![transport K = {k}](fidelity_transport_K{tag}.png)\n"
+        );
+    }
+    write_csv(
+        &out.join("fidelity.csv"),
+        &[
+            "model_index".into(),
+            "throw_target".into(),
+            "omega_rad_s".into(),
+            "foundation_force_N".into(),
+            "throw".into(),
+            "transport_velocity_m_s".into(),
+            "simulated_s".into(),
+            "converged".into(),
+            "windows".into(),
+        ],
+        &csv_cols,
+    )?;
+    let _ = writeln!(
+        md,
+        "Data: `fidelity.csv` (model_index: {}).",
+        vs.iter()
+            .enumerate()
+            .map(|(i, v)| format!("{i} = {}", v.name))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    std::fs::write(out.join("fidelity.md"), md)?;
+    Ok(format!(
+        "fidelity: {} points in {sweep_s:.0} s, written fidelity.md",
+        grid.len()
+    ))
+}
