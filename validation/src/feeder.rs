@@ -499,16 +499,21 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
         "force, h = 2.5e-5 s [N]",
         "force, h = 1.25e-5 s [N]",
         "change",
-        "force, 60 s plain run [N]",
+        "force, long plain run [N]",
         "engine vs plain",
+        "irregular (force scatter)",
     ]);
     let fine = SteadyStateOptions {
         scheme: "rk4:step_s=1.25e-5".into(),
         ..options.clone()
     };
+    // The long plain run: 40 s before measuring, then the mean of 8 windows (an irregular motion
+    // has no single-window steady state).
     let long = SteadyStateOptions {
-        settle_min_s: 60.0,
-        max_s: 61.0,
+        settle_min_s: 40.0,
+        max_s: 80.0,
+        statistical_windows: 8,
+        statistical_tolerance: 2e-2,
         ..options.clone()
     };
     let results: Vec<_> = checks
@@ -545,9 +550,19 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
                 "{:+.3} %",
                 100.0 * (a.foundation_force_n / c.foundation_force_n - 1.0)
             ),
+            if a.statistical {
+                format!("yes ({:.1} %)", 100.0 * a.force_scatter)
+            } else {
+                "no".into()
+            },
         ]);
     }
-    writeln!(md, "\n## Engine checks (800 kg)\n")?;
+    writeln!(
+        md,
+        "\n## Engine checks (800 kg)\n\nThe long plain run settles for 40 s, then takes the mean of 8 windows of 20 periods \
+         (up to 80 s). For an irregular motion the engine's result is itself a mean of 4 windows \
+         (docs/steady-state.md), so the two differ by about the window-to-window scatter.\n"
+    )?;
     md.push_str(&conv.markdown());
 
     // --- Contact stiffness sensitivity.
@@ -648,9 +663,17 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
                 let n = points
                     .iter()
                     .filter(|p| p.mass_kg == m && p.throw == 2.7)
-                    .filter(|p| p.result.as_ref().map(|r| !r.converged).unwrap_or(true))
+                    .filter(|p| {
+                        p.result
+                            .as_ref()
+                            .map(|r| r.statistical || !r.converged)
+                            .unwrap_or(true)
+                    })
                     .count();
-                format!("{m} kg: {n}/{} points not steady", omegas.len())
+                format!(
+                    "{m} kg: {n}/{} points irregular (statistically steady or not steady)",
+                    omegas.len()
+                )
             })
             .collect();
         let higher = MASSES

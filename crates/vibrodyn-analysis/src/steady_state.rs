@@ -46,6 +46,13 @@ pub struct SteadyStateOptions {
     pub record_periods: usize,
     /// Record every n-th step.
     pub record_every: usize,
+    /// Irregular motion: when consecutive windows keep disagreeing, the state counts as
+    /// statistically steady once the means of the last `statistical_windows` windows and of the
+    /// `statistical_windows` before them agree within this relative tolerance; the result is then
+    /// the mean of the last ones.
+    pub statistical_tolerance: f64,
+    /// Windows per block of the statistical test (0 switches it off).
+    pub statistical_windows: usize,
     /// Sample the measured signals every n-th step (the probe costs about as much as a
     /// right-hand side; impacts last tens of steps, so 4 loses nothing measurable).
     pub sample_every: usize,
@@ -63,6 +70,8 @@ impl Default for SteadyStateOptions {
             record_periods: 0,
             record_every: 10,
             sample_every: 4,
+            statistical_tolerance: 1e-2,
+            statistical_windows: 4,
         }
     }
 }
@@ -119,8 +128,15 @@ pub struct SteadyState {
     pub simulated_s: f64,
     /// Windows integrated.
     pub windows: usize,
-    /// True if two consecutive windows agreed within the tolerance.
+    /// True if two consecutive windows agreed within the tolerance, or the motion is
+    /// statistically steady (see `statistical`).
     pub converged: bool,
+    /// True if the result is the mean over several windows of an irregular (statistically
+    /// steady) motion rather than one window of a periodic one.
+    pub statistical: bool,
+    /// Relative standard deviation of the foundation force over the windows the result
+    /// averages (0 for a single window).
+    pub force_scatter: f64,
     /// Per window: end time (s), foundation force (N), trough normal amplitude (m).
     pub history: Vec<(f64, f64, f64)>,
     /// The recorded time series (see [`SteadyStateOptions::record_periods`]).
@@ -263,6 +279,7 @@ pub fn steady_state(
     let mut omega_ref = omega0;
     let mut history = Vec::new();
     let mut steady_windows = 0;
+    let mut windows: Vec<SteadyState> = Vec::new();
     let mut scratch = Vec::new();
     loop {
         let span = options.periods_per_window as f64 * 2.0 * PI / omega_ref;
@@ -397,6 +414,8 @@ pub fn steady_state(
             converged: false,
             history: Vec::new(),
             series: None,
+            statistical: false,
+            force_scatter: 0.0,
         };
         let changed = |a: f64, b: f64| {
             (a - b).abs() > options.tolerance * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
@@ -411,7 +430,33 @@ pub fn steady_state(
         }
         history.push((t, force, normal));
         omega_ref = omega;
-        if (steady_windows >= 1 && t >= options.settle_min_s) || t >= options.max_s {
+        windows.push(result.clone());
+        let mut result = result;
+        let b = options.statistical_windows;
+        let statistical = steady_windows == 0
+            && b > 0
+            && windows.len() >= 2 * b
+            && t >= options.settle_min_s
+            && {
+                let n = windows.len();
+                let mean = |w: &[SteadyState], f: fn(&SteadyState) -> f64| {
+                    w.iter().map(f).sum::<f64>() / w.len() as f64
+                };
+                let (last, before) = (&windows[n - b..], &windows[n - 2 * b..n - b]);
+                let same = |f: fn(&SteadyState) -> f64| {
+                    let (a, c) = (mean(last, f), mean(before, f));
+                    (a - c).abs()
+                        <= options.statistical_tolerance
+                            * a.abs().max(c.abs()).max(f64::MIN_POSITIVE)
+                };
+                same(|w| w.foundation_force_n)
+                    && same(|w| w.trough_amplitude_normal_m)
+                    && same(|w| w.omega_rad_s)
+            };
+        if statistical {
+            result = average(&windows[windows.len() - b..]);
+        }
+        if (steady_windows >= 1 && t >= options.settle_min_s) || statistical || t >= options.max_s {
             let series = if options.record_periods > 0 {
                 let span = options.record_periods as f64 * 2.0 * PI / omega;
                 let mut series = TimeSeries {
@@ -448,12 +493,56 @@ pub fn steady_state(
                 None
             };
             return Ok(SteadyState {
-                converged: steady_windows >= 1,
+                converged: steady_windows >= 1 || statistical,
+                statistical,
                 history,
                 series,
                 ..result
             });
         }
+    }
+}
+
+/// The mean of several windows' measures (an irregular motion's statistical steady state).
+fn average(w: &[SteadyState]) -> SteadyState {
+    let n = w.len() as f64;
+    let mean = |f: &dyn Fn(&SteadyState) -> f64| w.iter().map(f).sum::<f64>() / n;
+    let force = mean(&|x| x.foundation_force_n);
+    let var = w
+        .iter()
+        .map(|x| (x.foundation_force_n - force).powi(2))
+        .sum::<f64>()
+        / n;
+    // `w` is never empty: the caller passes `statistical_windows > 0` windows.
+    let last = w[w.len() - 1].clone();
+    let opt_mean = |f: &dyn Fn(&SteadyState) -> Option<f64>| {
+        let v: Vec<f64> = w.iter().filter_map(f).collect();
+        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+    };
+    SteadyState {
+        omega_rad_s: mean(&|x| x.omega_rad_s),
+        slip_rad_s: opt_mean(&|x| x.slip_rad_s),
+        foundation_force_n: force,
+        foundation_force_along_n: mean(&|x| x.foundation_force_along_n),
+        foundation_force_across_n: mean(&|x| x.foundation_force_across_n),
+        foundation_force_max_n: w
+            .iter()
+            .map(|x| x.foundation_force_max_n)
+            .fold(0.0, f64::max),
+        trough_amplitude_along_m: mean(&|x| x.trough_amplitude_along_m),
+        trough_amplitude_normal_m: mean(&|x| x.trough_amplitude_normal_m),
+        throw: mean(&|x| x.throw),
+        transport_velocity_m_s: opt_mean(&|x| x.transport_velocity_m_s),
+        impacts: w.iter().map(|x| x.impacts).sum::<usize>() / w.len().max(1),
+        power: PowerAverages {
+            motors_w: mean(&|x| x.power.motors_w),
+            dampers_w: mean(&|x| x.power.dampers_w),
+            contacts_w: mean(&|x| x.power.contacts_w),
+            friction_w: mean(&|x| x.power.friction_w),
+            energy_rate_w: mean(&|x| x.power.energy_rate_w),
+        },
+        force_scatter: var.sqrt() / force.abs().max(f64::MIN_POSITIVE),
+        ..last
     }
 }
 

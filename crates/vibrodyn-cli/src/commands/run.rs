@@ -33,8 +33,18 @@ pub fn table(machine: &MachineDescription, r: &SteadyState) -> String {
         (
             "converged".into(),
             format!(
-                "{} ({} windows, {:.2} s simulated)",
-                r.converged, r.windows, r.simulated_s
+                "{} ({} windows, {:.2} s simulated{})",
+                r.converged,
+                r.windows,
+                r.simulated_s,
+                if r.statistical {
+                    format!(
+                        "; irregular motion: mean of several windows, force scatter {:.1} %",
+                        100.0 * r.force_scatter
+                    )
+                } else {
+                    String::new()
+                }
             ),
         ),
         (
