@@ -79,7 +79,7 @@ fn sweep(
 
 /// Minimum of a curve `(omega, force)`: the vertex of the parabola through the grid minimum and
 /// its neighbours; `None` at an end of the grid.
-fn minimum(curve: &[(f64, f64)]) -> Option<(f64, f64, bool)> {
+pub(crate) fn minimum(curve: &[(f64, f64)]) -> Option<(f64, f64, bool)> {
     let (i, _) = curve
         .iter()
         .enumerate()

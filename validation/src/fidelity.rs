@@ -3,6 +3,7 @@
 //! (`examples/feeder_frahm_particle_bed.toml`): foundation force against the excitation
 //! frequency, the frequency of minimum force beside eq. (11), transport velocity and cost.
 
+use crate::feeder::minimum;
 use crate::report::{write_csv, StudyResult, Table};
 use rayon::prelude::*;
 use std::fmt::Write as _;
@@ -38,26 +39,6 @@ struct Point {
     variant: usize,
     throw: f64,
     result: Result<(SteadyState, f64), String>,
-}
-
-fn minimum(curve: &[(f64, f64)]) -> Option<(f64, f64, bool)> {
-    let (i, _) = curve
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))?;
-    if i == 0 || i + 1 == curve.len() {
-        return Some((curve[i].0, curve[i].1, false));
-    }
-    let ((x0, y0), (x1, y1), (x2, y2)) = (curve[i - 1], curve[i], curve[i + 1]);
-    let d = (x0 - x1) * (x0 - x2) * (x1 - x2);
-    let a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
-    let b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
-    let c = y1 - a * x1 * x1 - b * x1;
-    if a <= 0.0 {
-        return Some((x1, y1, true));
-    }
-    let xv = -b / (2.0 * a);
-    Some((xv, a * xv * xv + b * xv + c, true))
 }
 
 fn variants(examples: &Path) -> StudyResult<Vec<Variant>> {
