@@ -21,102 +21,20 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::ops::ControlFlow;
 use std::process::ExitCode;
-use vibrodyn_description::DampingDescription;
 use vibrodyn_integrate::{integrate, Scheme, State};
-use vibrodyn_mbs::elements::{
-    Attachment, BearingDrag, KlossMotor, SpringDamper, SpringGeometry, StallSpeed,
-};
-use vibrodyn_mbs::{
-    BodySpec, Dynamics, JointSpec, MachineSystem, Model, ModelBuilder, TimeFunction,
-};
+use vibrodyn_mbs::{Dynamics, MachineSystem, Model};
 
-const M_B: f64 = 200.0;
-const I_B: f64 = 30.0;
-const M_R: f64 = 10.0;
-const J_R: f64 = 0.05;
-const E: f64 = 0.1;
-const D: f64 = 0.5;
-const A: f64 = 0.5;
-const W_0: f64 = 7.0;
-const ZETA: f64 = 0.05;
-const W_SS: f64 = 2.0 * PI * 16.67;
-const W_UT: f64 = 2.0 * PI * 15.9;
-const T_UT: f64 = 300.0;
-const C_DRAG: f64 = 0.05;
-const SIGMA_0: f64 = 1.5;
+#[path = "../tests/common/sync_machine.rs"]
+mod sync_machine;
+use sync_machine::*;
+
 const T_END: f64 = 25.0;
 const STEP_S: f64 = 1e-4;
 const OUTPUT_EVERY: usize = 10;
 
-fn motor(name: &str, coordinate: &str) -> KlossMotor {
-    KlossMotor::new(
-        name,
-        coordinate,
-        T_UT,
-        TimeFunction::Constant { value: W_SS },
-        StallSpeed::Fixed(W_UT),
-    )
-}
-
 fn machine() -> Result<Model, String> {
-    let m_t = M_B + 2.0 * M_R;
-    let k = m_t * W_0 * W_0;
-    let c = 2.0 * ZETA * (k * m_t).sqrt();
-    let viscous = |c: f64| DampingDescription::Viscous {
-        coefficient_n_s_per_m: c,
-    };
-    let clockwise = JointSpec::revolute_with_ratio("body", -1.0);
-    let mut b = ModelBuilder::new()
-        .body(BodySpec::new("body", M_B, JointSpec::free("ground")).inertia(I_B))
-        .body(
-            BodySpec::new(
-                "rotor_1",
-                M_R,
-                JointSpec::revolute("body")
-                    .at_parent([D, 0.0])
-                    .at_child([-E, 0.0]),
-            )
-            .inertia(J_R),
-        )
-        .body(
-            BodySpec::new(
-                "rotor_2",
-                M_R,
-                clockwise.at_parent([-D, 0.0]).at_child([-E, 0.0]),
-            )
-            .inertia(J_R),
-        )
-        .element(motor("motor_1", "rotor_1.phi"))
-        .element(motor("motor_2", "rotor_2.phi"))
-        .element(BearingDrag::new("drag_1", "rotor_1.phi", C_DRAG, 0.0))
-        .element(BearingDrag::new("drag_2", "rotor_2.phi", C_DRAG, 0.0))
-        .element(
-            SpringDamper::new(
-                "spring_x",
-                Attachment::new("body", [0.0, 0.0]),
-                Attachment::new("ground", [0.0, 0.0]),
-                SpringGeometry::FixedDirection {
-                    direction: [1.0, 0.0],
-                },
-                k,
-            )
-            .damping(viscous(c)),
-        );
-    for (name, x) in [("spring_right", A), ("spring_left", -A)] {
-        b = b.element(
-            SpringDamper::new(
-                name,
-                Attachment::new("body", [x, 0.0]),
-                Attachment::new("ground", [x, 0.0]),
-                SpringGeometry::FixedDirection {
-                    direction: [0.0, 1.0],
-                },
-                k / 2.0,
-            )
-            .damping(viscous(c / 2.0)),
-        );
-    }
-    b.compile().map_err(|e| format!("invalid model: {e}"))
+    sync_machine::machine(Mount::Springs { w_0: W_0 }, T_UT)
+        .map_err(|e| format!("invalid model: {e}"))
 }
 
 fn index(model: &Model, name: &str) -> Result<usize, String> {
@@ -137,13 +55,7 @@ fn run(path: &str) -> Result<(), String> {
     .map(|c| index(&model, c));
     let (ix, iy, ith, i1, i2) = (ix?, iy?, ith?, i1?, i2?);
     // Both rotors at the speed the motor holds against the bearing drag.
-    let m = motor("m", "rotor_1.phi");
-    let mut w0 = W_SS;
-    for _ in 0..100 {
-        w0 = m
-            .speed_for_load(0.0, C_DRAG * w0)
-            .ok_or("the drag exceeds the motor's breakdown torque")?;
-    }
+    let w0 = operating_speed(T_UT);
     let n = model.dof();
     let mut q = vec![0.0; n];
     let mut v = vec![0.0; n];

@@ -73,143 +73,12 @@
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 use std::ops::ControlFlow;
-use vibrodyn_description::DampingDescription;
 use vibrodyn_integrate::{integrate, Scheme, State};
-use vibrodyn_mbs::elements::{
-    Attachment, BearingDrag, KlossMotor, SpringDamper, SpringGeometry, StallSpeed,
-};
-use vibrodyn_mbs::{
-    BodySpec, Dynamics, JointSpec, MachineSystem, Model, ModelBuilder, TimeFunction,
-};
+use vibrodyn_mbs::{Dynamics, MachineSystem, Model};
 
-/// Body mass (kg) and inertia about its centre of mass (kg m^2).
-const M_B: f64 = 200.0;
-const I_B: f64 = 30.0;
-/// Rotor mass (kg), inertia about its own centre of mass (kg m^2), eccentricity (m).
-const M_R: f64 = 10.0;
-const J_R: f64 = 0.05;
-const E: f64 = 0.1;
-/// Rotor axes at (+-D, 0), m; vertical springs at (+-A, 0), m.
-const D: f64 = 0.5;
-const A: f64 = 0.5;
-/// Translational natural frequency (rad/s) and damping ratio of the mounted machine.
-const W_0: f64 = 7.0;
-const ZETA: f64 = 0.05;
-/// Motors: synchronous and breakdown speeds (rad/s, the paper's), breakdown torque (N m).
-const W_SS: f64 = 2.0 * PI * 16.67;
-const W_UT: f64 = 2.0 * PI * 15.9;
-const T_UT: f64 = 300.0;
-/// A small motor (breakdown torque, N m) for the slow coupling below resonance.
-const T_UT_SMALL: f64 = 25.0;
-/// Viscous bearing drag, N m s.
-const C_DRAG: f64 = 0.05;
-/// Initial phase sum, rad.
-const SIGMA_0: f64 = 1.5;
-/// RK4 step (s): 600 steps per revolution.
-const H: f64 = 1e-4;
-
-fn total_mass() -> f64 {
-    M_B + 2.0 * M_R
-}
-
-fn total_inertia() -> f64 {
-    I_B + 2.0 * (J_R + M_R * D * D + M_R * E * E)
-}
-
-fn motor(name: &str, coordinate: &str, t_ut: f64) -> KlossMotor {
-    KlossMotor::new(
-        name,
-        coordinate,
-        t_ut,
-        TimeFunction::Constant { value: W_SS },
-        StallSpeed::Fixed(W_UT),
-    )
-}
-
-/// The steady speed of a rotor against its bearing drag alone (fixed point of speed_for_load).
-fn operating_speed(t_ut: f64) -> f64 {
-    let m = motor("m", "x", t_ut);
-    let mut w = W_SS;
-    for _ in 0..100 {
-        w = m.speed_for_load(0.0, C_DRAG * w).unwrap();
-    }
-    w
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Mount {
-    /// Free on springs giving the translational natural frequency `w_0` (rad/s).
-    Springs { w_0: f64 },
-    /// Fixed to the ground (no coupling).
-    Fixed,
-}
-
-fn machine(mount: Mount, t_ut: f64) -> Model {
-    let body_joint = match mount {
-        Mount::Springs { .. } => JointSpec::free("ground"),
-        Mount::Fixed => JointSpec::fixed("ground"),
-    };
-    let clockwise = JointSpec::revolute_with_ratio("body", -1.0);
-    let mut b = ModelBuilder::new()
-        .body(BodySpec::new("body", M_B, body_joint).inertia(I_B))
-        .body(
-            BodySpec::new(
-                "rotor_1",
-                M_R,
-                JointSpec::revolute("body")
-                    .at_parent([D, 0.0])
-                    .at_child([-E, 0.0]),
-            )
-            .inertia(J_R),
-        )
-        .body(
-            BodySpec::new(
-                "rotor_2",
-                M_R,
-                clockwise.at_parent([-D, 0.0]).at_child([-E, 0.0]),
-            )
-            .inertia(J_R),
-        )
-        .element(motor("motor_1", "rotor_1.phi", t_ut))
-        .element(motor("motor_2", "rotor_2.phi", t_ut))
-        .element(BearingDrag::new("drag_1", "rotor_1.phi", C_DRAG, 0.0))
-        .element(BearingDrag::new("drag_2", "rotor_2.phi", C_DRAG, 0.0));
-    if let Mount::Springs { w_0 } = mount {
-        let k = total_mass() * w_0 * w_0;
-        let c = 2.0 * ZETA * (k * total_mass()).sqrt();
-        let viscous = |c: f64| DampingDescription::Viscous {
-            coefficient_n_s_per_m: c,
-        };
-        // Ground ends on the line of action, so the springs are unstressed at the reference.
-        b = b.element(
-            SpringDamper::new(
-                "spring_x",
-                Attachment::new("body", [0.0, 0.0]),
-                Attachment::new("ground", [0.0, 0.0]),
-                SpringGeometry::FixedDirection {
-                    direction: [1.0, 0.0],
-                },
-                k,
-            )
-            .damping(viscous(c)),
-        );
-        for (name, x) in [("spring_right", A), ("spring_left", -A)] {
-            b = b.element(
-                SpringDamper::new(
-                    name,
-                    Attachment::new("body", [x, 0.0]),
-                    Attachment::new("ground", [x, 0.0]),
-                    SpringGeometry::FixedDirection {
-                        direction: [0.0, 1.0],
-                    },
-                    k / 2.0,
-                )
-                .damping(viscous(c / 2.0)),
-            );
-        }
-    }
-    b.compile().unwrap()
-}
+#[path = "common/sync_machine.rs"]
+mod sync_machine;
+use sync_machine::*;
 
 /// A simulated run, one sample per step.
 #[derive(Debug, Default)]
@@ -438,7 +307,7 @@ fn spread(x: &[f64]) -> f64 {
 #[test]
 fn counter_rotating_rotors_synchronise_to_rectilinear_vertical_force() {
     let t_end = 25.0;
-    let model = machine(Mount::Springs { w_0: W_0 }, T_UT);
+    let model = machine(Mount::Springs { w_0: W_0 }, T_UT).unwrap();
     let run = simulate(&model, T_UT, t_end);
     let w = run.w0;
     let (k_v, d_m, mu) = blekhman(W_0, w, T_UT);
@@ -547,7 +416,7 @@ fn below_resonance_the_stable_phase_sum_is_zero_instead_of_pi() {
     let t_end = 25.0;
     let w = operating_speed(T_UT_SMALL);
     let w_0 = 3.0 * w;
-    let model = machine(Mount::Springs { w_0 }, T_UT_SMALL);
+    let model = machine(Mount::Springs { w_0 }, T_UT_SMALL).unwrap();
     let run = simulate(&model, T_UT_SMALL, t_end);
     let (k_v, d_m, mu) = blekhman(w_0, w, T_UT_SMALL);
     assert!(k_v < 0.0, "below resonance");
@@ -590,7 +459,7 @@ fn below_resonance_the_stable_phase_sum_is_zero_instead_of_pi() {
 #[test]
 fn without_a_vibrating_body_the_phase_sum_does_not_move() {
     let t_end = 3.0;
-    let model = machine(Mount::Fixed, T_UT);
+    let model = machine(Mount::Fixed, T_UT).unwrap();
     assert_eq!(model.dof(), 2);
     let run = simulate(&model, T_UT, t_end);
     let (_, sm) = revolution_means(&run);
