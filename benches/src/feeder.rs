@@ -52,6 +52,7 @@ pub fn report(path: &Path, repeats: usize) -> Result<String, String> {
     );
     out.push_str("scheme                    | no feed [sim s / wall s] | 5 x 4 columns [sim s / wall s] | cost ratio\n");
     for text in [
+        "rk4:step_s=3.5e-5",
         "rk4:step_s=2.5e-5",
         "rk4:step_s=1.25e-5",
         "dopri5:rtol=1e-6,atol=1e-9",
@@ -66,18 +67,24 @@ pub fn report(path: &Path, repeats: usize) -> Result<String, String> {
             t_fed / t_bare
         ));
     }
-    let options = SteadyStateOptions::default();
-    let mut simulated = 0.0;
-    let t_point = median_seconds(repeats.min(3), || {
-        simulated = steady_state(&machine, &options)
-            .map_err(|e| e.to_string())?
-            .simulated_s;
-        Ok(())
-    })?;
-    out.push_str(&format!(
-        "one steady state ({}): {t_point:.2} s wall for {simulated:.2} s simulated ({:.1} sim s / wall s with the measurements)\n",
-        options.scheme,
-        simulated / t_point
-    ));
+    // The validation sweep's step (3.5e-5 s, validation/src/feeder.rs) and the library default.
+    for scheme in ["rk4:step_s=3.5e-5", "rk4:step_s=2.5e-5"] {
+        let options = SteadyStateOptions {
+            scheme: scheme.into(),
+            ..SteadyStateOptions::default()
+        };
+        let mut simulated = 0.0;
+        let t_point = median_seconds(repeats.min(3), || {
+            simulated = steady_state(&machine, &options)
+                .map_err(|e| e.to_string())?
+                .simulated_s;
+            Ok(())
+        })?;
+        out.push_str(&format!(
+            "one steady state ({}): {t_point:.2} s wall for {simulated:.2} s simulated ({:.1} sim s / wall s with the measurements)\n",
+            options.scheme,
+            simulated / t_point
+        ));
+    }
     Ok(out)
 }

@@ -17,6 +17,16 @@ use vibrodyn_plot::{LinePlot, Series};
 const THROWS: [f64; 6] = [1.2, 1.4, 1.6, 1.9, 2.2, 2.7];
 /// Feed masses of Figs. 6 and 7, kg.
 const MASSES: [f64; 2] = [800.0, 400.0];
+/// The sweep's scheme: RK4 at 3.5e-5 s, about the largest step at which halving it changes the
+/// force at the minimum of the 800 kg, K = 1.4 curve (the most sensitive point) by less than 1 %
+/// (the "Step choice" table), checked below on the whole K = 1.4 and 2.2 curves of both masses.
+const SWEEP_SCHEME: &str = "rk4:step_s=3.5e-5";
+/// Half the sweep's step, for the step-convergence checks.
+const HALF_STEP_SCHEME: &str = "rk4:step_s=1.75e-5";
+/// Steps of the step-choice table, s.
+const CANDIDATE_STEPS_S: [f64; 5] = [5e-5, 4e-5, 3.5e-5, 3e-5, 2.5e-5];
+/// Throw coefficients whose whole curves are rerun at half the step.
+const CONVERGENCE_THROWS: [f64; 2] = [1.4, 2.2];
 
 /// The machine's tuning constants from the description: (k_s, M_r, beta).
 fn tuning_constants(machine: &MachineDescription) -> StudyResult<(f64, f64, f64)> {
@@ -43,6 +53,89 @@ fn tuning_constants(machine: &MachineDescription) -> StudyResult<(f64, f64, f64)
 
 fn eq11(k_s: f64, m_r: f64, beta: f64, m_n: f64) -> f64 {
     (k_s / (m_r + m_n * beta.sin().powi(2))).sqrt()
+}
+
+/// `to / from - 1` in percent, signed, two decimals.
+fn percent_change(from: f64, to: f64) -> String {
+    format!("{:+.2} %", 100.0 * (to / from - 1.0))
+}
+
+/// The table of force changes between the sweep and its rerun at half the step, per curve.
+fn step_convergence_table(sweep_points: &[Point], half_points: &[Point]) -> StudyResult<String> {
+    let mut table = Table::new(&[
+        "m_n [kg]",
+        "K",
+        "points",
+        "median |change|",
+        "worst |change|",
+        "points > 1 %",
+        "where (w_ss: F at h, F at h/2, K at h, K at h/2)",
+    ]);
+    let mut all: Vec<f64> = Vec::new();
+    for &m in &MASSES {
+        for &k in &CONVERGENCE_THROWS {
+            let mut changes: Vec<f64> = Vec::new();
+            let mut over: Vec<String> = Vec::new();
+            for h in half_points
+                .iter()
+                .filter(|p| p.mass_kg == m && p.throw == k)
+            {
+                let coarse = sweep_points
+                    .iter()
+                    .find(|p| p.mass_kg == m && p.throw == k && p.supply_rad_s == h.supply_rad_s);
+                let (Some(Ok(a)), Ok(b)) = (coarse.map(|p| &p.result), &h.result) else {
+                    over.push(format!("{}: failed", h.supply_rad_s));
+                    continue;
+                };
+                let change = b.foundation_force_n / a.foundation_force_n - 1.0;
+                changes.push(change.abs());
+                if change.abs() > 0.01 {
+                    over.push(format!(
+                        "{}: {:.0}, {:.0} N, K {:.3}, {:.3}",
+                        h.supply_rad_s,
+                        a.foundation_force_n,
+                        b.foundation_force_n,
+                        a.throw,
+                        b.throw
+                    ));
+                }
+            }
+            all.extend(&changes);
+            changes.sort_by(f64::total_cmp);
+            let median = changes.get(changes.len() / 2).copied().unwrap_or(f64::NAN);
+            let worst = changes.last().copied().unwrap_or(f64::NAN);
+            table.row(vec![
+                format!("{m}"),
+                format!("{k}"),
+                format!("{}", changes.len()),
+                format!("{:.2} %", 100.0 * median),
+                format!("{:.2} %", 100.0 * worst),
+                format!("{}", over.len()),
+                if over.is_empty() {
+                    "-".into()
+                } else {
+                    over.join("; ")
+                },
+            ]);
+        }
+    }
+    let within = all.iter().filter(|c| **c <= 0.01).count();
+    let mut md = String::new();
+    writeln!(
+        md,
+        "\n## Step convergence over whole curves ({SWEEP_SCHEME} against {HALF_STEP_SCHEME})\n\n\
+         Every point of the K = {} curves, rerun at half the sweep's step: {within} of {} points \
+         change their foundation force by at most 1 %. A change with a different achieved K is \
+         the run settling on another state (see docs/steady-state.md), not step error.\n",
+        CONVERGENCE_THROWS
+            .iter()
+            .map(|k| k.to_string())
+            .collect::<Vec<_>>()
+            .join(" and "),
+        all.len()
+    )?;
+    md.push_str(&table.markdown());
+    Ok(md)
 }
 
 /// One point of a study.
@@ -136,7 +229,10 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
     let machine = MachineDescription::from_path(examples.join("feeder_frahm.toml"))?;
     let (k_s, m_r, beta) = tuning_constants(&machine)?;
     let w13 = (k_s / m_r).sqrt();
-    let options = SteadyStateOptions::default();
+    let options = SteadyStateOptions {
+        scheme: SWEEP_SCHEME.into(),
+        ..SteadyStateOptions::default()
+    };
     let omegas: Vec<f64> = if full {
         (0..25).map(|k| 98.0 + 0.5 * k as f64).collect()
     } else {
@@ -186,7 +282,7 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
         .collect();
     writeln!(
         md,
-        "Sweep: {} points ({} masses x {} K x {} frequencies) in {sweep_wall_s:.1} s wall on {} threads; \
+        "Sweep: {} points ({} masses x {} K x {} frequencies, {SWEEP_SCHEME}) in {sweep_wall_s:.1} s wall on {} threads; \
          {simulated:.0} s simulated in all ({:.1} s simulated per wall second per thread). Failed points: {}.\n",
         grid.len(),
         MASSES.len(),
@@ -496,15 +592,15 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
     let mut conv = Table::new(&[
         "K",
         "w_ss [rad/s]",
-        "force, h = 2.5e-5 s [N]",
-        "force, h = 1.25e-5 s [N]",
+        "force, h = 3.5e-5 s [N]",
+        "force, h = 1.75e-5 s [N]",
         "change",
         "force, long plain run [N]",
         "engine vs plain",
         "irregular (force scatter)",
     ]);
     let fine = SteadyStateOptions {
-        scheme: "rk4:step_s=1.25e-5".into(),
+        scheme: HALF_STEP_SCHEME.into(),
         ..options.clone()
     };
     // The long plain run: 40 s before measuring, then the mean of 8 windows (an irregular motion
@@ -541,10 +637,7 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
             format!("{w:.2}"),
             format!("{:.2}", a.foundation_force_n),
             format!("{:.2}", b.foundation_force_n),
-            format!(
-                "{:+.2} %",
-                100.0 * (b.foundation_force_n / a.foundation_force_n - 1.0)
-            ),
+            percent_change(a.foundation_force_n, b.foundation_force_n),
             format!("{:.2}", c.foundation_force_n),
             format!(
                 "{:+.3} %",
@@ -564,6 +657,69 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
          (docs/steady-state.md), so the two differ by about the window-to-window scatter.\n"
     )?;
     md.push_str(&conv.markdown());
+
+    // --- Step choice: the most sensitive point (the force minimum of the 800 kg, K = 1.4 curve,
+    // a small difference of large forces) at several steps, each against its half.
+    let mut choice = Table::new(&[
+        "h [s]",
+        "force at h [N]",
+        "force at h/2 [N]",
+        "change",
+        "K at h",
+        "K at h/2",
+    ]);
+    let sensitive = Settings {
+        synchronous_speed_rad_s: Some(104.5),
+        feed_mass_kg: Some(800.0),
+        throw: Some(1.4),
+        eccentricity_m: None,
+    };
+    let choices: Vec<_> = CANDIDATE_STEPS_S
+        .par_iter()
+        .map(|&h| {
+            let at = |step: f64| {
+                let o = SteadyStateOptions {
+                    scheme: format!("rk4:step_s={step:e}"),
+                    ..options.clone()
+                };
+                run_point(&machine, &sensitive, &o).map_err(|e| e.to_string())
+            };
+            (h, at(h), at(0.5 * h))
+        })
+        .collect();
+    for (h, a, b) in choices {
+        let (a, b) = (a?, b?);
+        choice.row(vec![
+            format!("{h:e}"),
+            format!("{:.2}", a.foundation_force_n),
+            format!("{:.2}", b.foundation_force_n),
+            percent_change(a.foundation_force_n, b.foundation_force_n),
+            format!("{:.4}", a.throw),
+            format!("{:.4}", b.throw),
+        ]);
+    }
+    writeln!(
+        md,
+        "\n## Step choice (800 kg, K = 1.4, w_ss = 104.5 rad/s, near the force minimum)\n\n\
+         The change halves with the step (first-order convergence: the regularised friction and the \
+         branch switch of eq. 7 have kinks that RK4 steps across). The sweep uses {SWEEP_SCHEME}, \
+         the largest step of the table whose change stays below 1 %.\n"
+    )?;
+    md.push_str(&choice.markdown());
+
+    // --- Step convergence over whole curves: the K = 1.4 and 2.2 curves of both masses rerun at
+    // half the sweep's step, point by point against the sweep.
+    let half = SteadyStateOptions {
+        scheme: HALF_STEP_SCHEME.into(),
+        ..options.clone()
+    };
+    let half_grid: Vec<(f64, f64, f64)> = grid
+        .iter()
+        .copied()
+        .filter(|g| CONVERGENCE_THROWS.contains(&g.1))
+        .collect();
+    let half_points = sweep(&machine, &half_grid, &half);
+    md.push_str(&step_convergence_table(&points, &half_points)?);
 
     // --- Contact stiffness sensitivity.
     let mut sens = Table::new(&[

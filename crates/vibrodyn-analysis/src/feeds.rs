@@ -39,6 +39,14 @@ pub enum BuildFeedsError {
         /// What went wrong.
         message: String,
     },
+    /// A rapier bed could not be made (or this build has no rapier).
+    #[error("feed `{feed}` (rapier_bed): {message}")]
+    RapierBed {
+        /// The feed's name.
+        feed: String,
+        /// What went wrong.
+        message: String,
+    },
 }
 
 /// A feed model and the name of the body that carries it.
@@ -60,9 +68,38 @@ pub fn build_feeds(machine: &MachineDescription) -> Result<Vec<HostedFeed>, Buil
             FeedDescription::ParticleBed(b) => {
                 feeds.push((b.host.clone(), Box::new(particle_bed(machine, b)?)));
             }
+            FeedDescription::RapierBed(b) => {
+                feeds.push((b.host.clone(), crate::rapier_bed::build(machine, b)?));
+            }
         }
     }
     Ok(feeds)
+}
+
+/// The radius distribution of a bed description (uniform draws from `seed`).
+pub fn radius_distribution(radii: &RadiiDescription, seed: u64) -> RadiusDistribution {
+    match radii {
+        RadiiDescription::Uniform { min_m, max_m } => RadiusDistribution::Uniform {
+            min_m: *min_m,
+            max_m: *max_m,
+            seed,
+        },
+        RadiiDescription::List { radii_m } => RadiusDistribution::List(radii_m.clone()),
+    }
+}
+
+/// The mass model of a bed description's particle shape.
+pub fn mass_model(particle: &ParticleShapeDescription) -> MassModel {
+    match *particle {
+        ParticleShapeDescription::Disc {
+            density_kg_m3,
+            thickness_m,
+        } => MassModel::Disc {
+            density_kg_m3,
+            thickness_m,
+        },
+        ParticleShapeDescription::Sphere { density_kg_m3 } => MassModel::Sphere { density_kg_m3 },
+    }
 }
 
 /// The DEM specification of a `particle_bed` feed (gravity: the machine's, in the host's axes
@@ -78,24 +115,8 @@ pub fn particle_bed_spec(
         BedEndsDescription::Walls { height_m } => TroughEnds::Walls { height_m },
         BedEndsDescription::Periodic => TroughEnds::Periodic,
     };
-    let radii = match &bed.radii {
-        RadiiDescription::Uniform { min_m, max_m } => RadiusDistribution::Uniform {
-            min_m: *min_m,
-            max_m: *max_m,
-            seed: bed.seed,
-        },
-        RadiiDescription::List { radii_m } => RadiusDistribution::List(radii_m.clone()),
-    };
-    let mass_model = match bed.particle {
-        ParticleShapeDescription::Disc {
-            density_kg_m3,
-            thickness_m,
-        } => MassModel::Disc {
-            density_kg_m3,
-            thickness_m,
-        },
-        ParticleShapeDescription::Sphere { density_kg_m3 } => MassModel::Sphere { density_kg_m3 },
-    };
+    let radii = radius_distribution(&bed.radii, bed.seed);
+    let mass_model = mass_model(&bed.particle);
     let (pair, wall) = match (&bed.contact, &bed.lammps_granular) {
         (None, Some(l)) => {
             let law = ContactModel::Lammps(LammpsGranular {
@@ -208,6 +229,10 @@ pub fn particle_bed(
 /// exactly that fixed step.
 pub fn check_history_steps(machine: &MachineDescription, scheme: &Scheme) -> Result<(), String> {
     for (i, feed) in machine.feeds.iter().enumerate() {
+        if let FeedDescription::RapierBed(b) = feed {
+            crate::rapier_bed::check_step(i, b, scheme)?;
+            continue;
+        }
         let FeedDescription::ParticleBed(b) = feed else {
             continue;
         };

@@ -8,6 +8,7 @@ mod driven;
 mod feeds;
 mod fourier;
 mod linear_start;
+pub mod rapier_bed;
 mod settings;
 mod steady_state;
 mod tune;
@@ -15,7 +16,8 @@ mod tune;
 pub use accumulator::HarmonicAccumulator;
 pub use driven::{driven_steady_state, DrivenError, DrivenOptions, DrivenResponse};
 pub use feeds::{
-    build_feeds, check_history_steps, particle_bed, particle_bed_spec, BuildFeedsError, HostedFeed,
+    build_feeds, check_history_steps, mass_model, particle_bed, particle_bed_spec,
+    radius_distribution, BuildFeedsError, HostedFeed,
 };
 pub use fourier::first_harmonic;
 pub use linear_start::{linear_start, LinearStart};

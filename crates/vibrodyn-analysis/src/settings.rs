@@ -99,6 +99,7 @@ impl Settings {
                     FeedDescription::AddedMass { mass_kg, .. } => *mass_kg = mass,
                     FeedDescription::Columns(c) => c.mass_kg = mass,
                     FeedDescription::ParticleBed(b) => b.mass_kg = mass,
+                    FeedDescription::RapierBed(b) => b.mass_kg = mass,
                 }
             }
         }

@@ -53,8 +53,10 @@ pub struct SteadyStateOptions {
     pub statistical_tolerance: f64,
     /// Windows per block of the statistical test (0 switches it off).
     pub statistical_windows: usize,
-    /// Sample the measured signals every n-th step (the probe costs about as much as a
-    /// right-hand side; impacts last tens of steps, so 4 loses nothing measurable).
+    /// Sample the measured signals every n-th accepted step, and always the last step of a
+    /// window (the probe costs about as much as a right-hand side; at RK4's 3.5e-5 s, 4 steps
+    /// are 1.4e-4 s, about 420 samples per period, and an impact lasts tens of steps;
+    /// docs/steady-state.md compares 1 and 4).
     pub sample_every: usize,
 }
 
@@ -255,11 +257,15 @@ pub fn steady_state(
         .map_err(|e| SteadyStateError::Setup(format!("scheme `{}`: {e}", options.scheme)))?;
     check_history_steps(machine, &scheme).map_err(SteadyStateError::Setup)?;
     // Feeds with a contact history (particle beds) keep it per copy: the probe's copy commits
-    // its own evaluation at every accepted step, so that it tracks the integrated one.
-    let commit_probe = machine
-        .feeds
-        .iter()
-        .any(|f| matches!(f, vibrodyn_description::FeedDescription::ParticleBed(_)));
+    // its own evaluation at every accepted step, so that it tracks the integrated one. A rapier
+    // bed's copy steps its own world on the same host motion, bit for bit the same.
+    let commit_probe = machine.feeds.iter().any(|f| {
+        matches!(
+            f,
+            vibrodyn_description::FeedDescription::ParticleBed(_)
+                | vibrodyn_description::FeedDescription::RapierBed(_)
+        )
+    });
     let mut probe_committed_t = 0.0;
     let w_ss = machine.motors.first().map(|m| m.synchronous_speed_rad_s);
     let omega0 = options
@@ -294,13 +300,27 @@ pub fn steady_state(
         let mut com1: Option<TimedPoint> = None;
         let mut flying = false;
         let mut impacts: Vec<f64> = Vec::new();
+        let every = options.sample_every.max(1);
+        let t_end = t + span;
+        let mut step_index = 0usize;
         let outcome = integrate(
             &mut system,
             &scheme,
             t,
-            t + span,
+            t_end,
             &mut state,
             &mut |ts: f64, q: &[f64], v: &[f64]| {
+                // Every n-th accepted step is measured, and always the window's last one (the
+                // energy and centre-of-mass differences span the whole window).
+                let sample = step_index.is_multiple_of(every) || ts >= t_end - 1e-9 * span;
+                step_index += 1;
+                if !sample {
+                    if commit_probe && ts > probe_committed_t {
+                        probe.accept_step(ts, q, v);
+                        probe_committed_t = ts;
+                    }
+                    return ControlFlow::Continue(());
+                }
                 let p = probe.probe(ts, q, v, trough, &mut scratch);
                 if commit_probe && ts > probe_committed_t {
                     probe.accept_step(ts, q, v);

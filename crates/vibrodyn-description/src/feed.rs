@@ -25,6 +25,8 @@ pub enum FeedDescription {
     Columns(ColumnsDescription),
     /// A DEM particle bed (`vibrodyn-dem`).
     ParticleBed(Box<ParticleBedDescription>),
+    /// A bed of rigid balls stepped by rapier2d (`vibrodyn-rapier`, cargo feature `rapier`).
+    RapierBed(Box<RapierBedDescription>),
 }
 
 impl FeedDescription {
@@ -34,6 +36,7 @@ impl FeedDescription {
             FeedDescription::AddedMass { name, .. } => name,
             FeedDescription::Columns(c) => &c.name,
             FeedDescription::ParticleBed(b) => &b.name,
+            FeedDescription::RapierBed(b) => &b.name,
         }
     }
 
@@ -43,6 +46,7 @@ impl FeedDescription {
             FeedDescription::AddedMass { host, .. } => host,
             FeedDescription::Columns(c) => &c.host,
             FeedDescription::ParticleBed(b) => &b.host,
+            FeedDescription::RapierBed(b) => &b.host,
         }
     }
 
@@ -52,6 +56,7 @@ impl FeedDescription {
             FeedDescription::AddedMass { mass_kg, .. } => *mass_kg,
             FeedDescription::Columns(c) => c.mass_kg,
             FeedDescription::ParticleBed(b) => b.mass_kg,
+            FeedDescription::RapierBed(b) => b.mass_kg,
         }
     }
 }
@@ -148,6 +153,57 @@ pub struct ParticleBedDescription {
 
 fn default_seed() -> u64 {
     1
+}
+
+/// A bed of rigid balls stepped by rapier2d (`model = "rapier_bed"`, needs the cargo feature
+/// `rapier`): the same geometry, radii and particle shapes as a particle bed, contacts resolved by
+/// rapier's impulse solver (restitution and Coulomb friction per impact, soft position correction)
+/// instead of a smooth force law. The trough is a kinematic body that follows the host; the bed's
+/// load on the host is the impulse rapier's contacts passed in its last step, held over the
+/// machine's steps until the next one (see docs/dem.md, "The rapier2d bed").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RapierBedDescription {
+    /// Unique name.
+    pub name: String,
+    /// The body carrying the feed (the trough).
+    pub host: String,
+    /// Total feed mass, kg (> 0): the fewest particles whose masses reach it.
+    pub mass_kg: f64,
+    /// Extent of the working surface along the host's x axis, `[start, end]` m.
+    pub surface_extent_m: [f64; 2],
+    /// Height of the working surface (the floor) in the host frame, m.
+    #[serde(default)]
+    pub surface_y_m: f64,
+    /// End walls at both ends of the extent, or periodic (particles leaving one end are moved
+    /// to the other; rapier has no periodic images, so contacts across the seam are missed).
+    pub ends: BedEndsDescription,
+    /// Particle radii.
+    pub radii: RadiiDescription,
+    /// Shape, and so the mass and moment of inertia of a particle of a given radius.
+    pub particle: ParticleShapeDescription,
+    /// Seed of the radii and of the fill's lattice jitter (default 1).
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+    /// Rapier's time step, s: a whole multiple of the machine integrator's fixed step.
+    pub time_step_s: f64,
+    /// Restitution of every contact, in [0, 1].
+    pub restitution: f64,
+    /// Coulomb friction coefficient of every contact (>= 0).
+    pub friction_coefficient: f64,
+    /// Natural frequency of rapier's soft contact correction, Hz (default 250, about the
+    /// Hertz contact of the columns; rapier's own default, 30 Hz, is meant for games).
+    #[serde(default)]
+    pub contact_natural_frequency_hz: Option<f64>,
+    /// Damping ratio of rapier's soft contact correction (default 1).
+    #[serde(default)]
+    pub contact_damping_ratio: Option<f64>,
+    /// Velocity iterations of rapier's solver per step (default 4).
+    #[serde(default)]
+    pub solver_iterations: Option<usize>,
+    /// Settling time on the trough at rest before the run, s (default 1).
+    #[serde(default)]
+    pub settle_s: Option<f64>,
 }
 
 /// How a particle bed is closed along the trough.

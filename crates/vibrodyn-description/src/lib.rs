@@ -52,7 +52,7 @@ pub use error::DescriptionError;
 pub use excitation::{ExcitationDescription, ExcitationKind};
 pub use feed::{
     BedEndsDescription, ColumnsDescription, FeedDescription, LammpsGranularDescription, MassSplit,
-    ParticleBedDescription, ParticleShapeDescription, RadiiDescription,
+    ParticleBedDescription, ParticleShapeDescription, RadiiDescription, RapierBedDescription,
 };
 pub use joint::{CoordinateSource, JointDescription, JointKind};
 pub use machine::{ExcitationFrequencyDescription, MachineDescription, MachineHeader, GROUND};

@@ -3,8 +3,8 @@
 use crate::{
     BedEndsDescription, CoordinateSource, DampingDescription, DescriptionError,
     ExcitationFrequencyDescription, ExcitationKind, FeedDescription, JointKind, MachineDescription,
-    ParticleBedDescription, ParticleShapeDescription, RadiiDescription, SpringGeometryDescription,
-    GROUND,
+    ParticleBedDescription, ParticleShapeDescription, RadiiDescription, RapierBedDescription,
+    SpringGeometryDescription, GROUND,
 };
 use std::collections::HashSet;
 use vibrodyn_contact::TangentialLaw;
@@ -306,6 +306,7 @@ pub(crate) fn validate(machine: &MachineDescription, origin: &str) -> Result<(),
                 }
             }
             FeedDescription::ParticleBed(bed) => particle_bed(&c, i, bed)?,
+            FeedDescription::RapierBed(bed) => rapier_bed(&c, i, bed)?,
         }
     }
     let end_exists = |name: &str| name == GROUND || machine.body_index(name).is_some();
@@ -411,22 +412,51 @@ pub(crate) fn validate(machine: &MachineDescription, origin: &str) -> Result<(),
 }
 
 /// The rules of a `[[feed]] model = "particle_bed"` table.
-fn particle_bed(
+/// The keys every bed model shares: surface extent and height, radii, particle shape, ends.
+type Geometry<'a> = (
+    [f64; 2],
+    f64,
+    &'a RadiiDescription,
+    &'a ParticleShapeDescription,
+    &'a BedEndsDescription,
+);
+
+/// A bed description with the shared geometry keys.
+trait BedGeometry {
+    fn geometry(&self) -> Geometry<'_>;
+}
+
+macro_rules! bed_geometry_of {
+    ($($t:ty),*) => {$(
+        impl BedGeometry for $t {
+            fn geometry(&self) -> Geometry<'_> {
+                (self.surface_extent_m, self.surface_y_m, &self.radii, &self.particle, &self.ends)
+            }
+        }
+    )*};
+}
+bed_geometry_of!(ParticleBedDescription, RapierBedDescription);
+
+/// The geometry and particles every bed model shares: the surface, the radii, the particle
+/// shape and the ends (`skin` widens a periodic bed's minimum length).
+fn bed_geometry(
     c: &Checker,
     i: usize,
-    bed: &ParticleBedDescription,
+    bed: &dyn BedGeometry,
+    skin_m: Option<f64>,
 ) -> Result<(), DescriptionError> {
     let key = |k: &str| format!("feed[{i}].{k}");
-    c.finite(key("surface_y_m"), bed.surface_y_m)?;
-    c.finite_pair(key("surface_extent_m"), bed.surface_extent_m)?;
-    let [a, b] = bed.surface_extent_m;
+    let (surface_extent_m, surface_y_m, radii, particle, ends) = bed.geometry();
+    c.finite(key("surface_y_m"), surface_y_m)?;
+    c.finite_pair(key("surface_extent_m"), surface_extent_m)?;
+    let [a, b] = surface_extent_m;
     if a >= b {
         return Err(c.fail(
             key("surface_extent_m"),
             format!("must be [start, end] with start < end (got [{a}, {b}])"),
         ));
     }
-    match &bed.radii {
+    match radii {
         RadiiDescription::Uniform { min_m, max_m } => {
             c.positive(key("radii.min_m"), *min_m)?;
             c.positive(key("radii.max_m"), *max_m)?;
@@ -446,7 +476,7 @@ fn particle_bed(
             }
         }
     }
-    match bed.particle {
+    match *particle {
         ParticleShapeDescription::Disc {
             density_kg_m3,
             thickness_m,
@@ -458,22 +488,10 @@ fn particle_bed(
             c.positive(key("particle.density_kg_m3"), density_kg_m3)?
         }
     }
-    c.positive(key("time_step_s"), bed.time_step_s)?;
-    if let Some(skin) = bed.skin_m {
-        c.non_negative(key("skin_m"), skin)?;
-    }
-    if let Some(e) = bed.settle_kinetic_energy_j_per_kg {
-        c.positive(key("settle_kinetic_energy_j_per_kg"), e)?;
-    }
-    if let Some(path) = &bed.checkpoint_path {
-        if path.trim().is_empty() {
-            return Err(c.fail(key("checkpoint_path"), "must not be empty"));
-        }
-    }
-    let r_max = bed.radii.max_radius_m();
-    let skin = bed.skin_m.unwrap_or(0.2 * r_max);
+    let r_max = radii.max_radius_m();
+    let skin = skin_m.unwrap_or(0.2 * r_max);
     let length = b - a;
-    match bed.ends {
+    match *ends {
         BedEndsDescription::Walls { height_m } => {
             c.positive(key("ends.height_m"), height_m)?;
             if length <= 2.0 * r_max {
@@ -498,6 +516,55 @@ fn particle_bed(
                     ),
                 ));
             }
+        }
+    }
+    Ok(())
+}
+
+/// A rapier bed: the shared geometry, then rapier's own parameters.
+fn rapier_bed(c: &Checker, i: usize, bed: &RapierBedDescription) -> Result<(), DescriptionError> {
+    let key = |k: &str| format!("feed[{i}].{k}");
+    bed_geometry(c, i, bed, Some(0.0))?;
+    c.positive(key("time_step_s"), bed.time_step_s)?;
+    if !(0.0..=1.0).contains(&bed.restitution) {
+        return Err(c.fail(
+            key("restitution"),
+            format!("must be in [0, 1] (got {})", bed.restitution),
+        ));
+    }
+    c.non_negative(key("friction_coefficient"), bed.friction_coefficient)?;
+    if let Some(f) = bed.contact_natural_frequency_hz {
+        c.positive(key("contact_natural_frequency_hz"), f)?;
+    }
+    if let Some(z) = bed.contact_damping_ratio {
+        c.non_negative(key("contact_damping_ratio"), z)?;
+    }
+    if bed.solver_iterations == Some(0) {
+        return Err(c.fail(key("solver_iterations"), "must be at least 1"));
+    }
+    if let Some(t) = bed.settle_s {
+        c.non_negative(key("settle_s"), t)?;
+    }
+    Ok(())
+}
+
+fn particle_bed(
+    c: &Checker,
+    i: usize,
+    bed: &ParticleBedDescription,
+) -> Result<(), DescriptionError> {
+    let key = |k: &str| format!("feed[{i}].{k}");
+    bed_geometry(c, i, bed, bed.skin_m)?;
+    c.positive(key("time_step_s"), bed.time_step_s)?;
+    if let Some(skin) = bed.skin_m {
+        c.non_negative(key("skin_m"), skin)?;
+    }
+    if let Some(e) = bed.settle_kinetic_energy_j_per_kg {
+        c.positive(key("settle_kinetic_energy_j_per_kg"), e)?;
+    }
+    if let Some(path) = &bed.checkpoint_path {
+        if path.trim().is_empty() {
+            return Err(c.fail(key("checkpoint_path"), "must not be empty"));
         }
     }
     match (&bed.contact, &bed.lammps_granular) {

@@ -231,7 +231,7 @@ impl LayeredColumns {
         let (s, c) = host.angle_rad.sin_cos();
         let w = host.angular_velocity_rad_s;
         for k in 0..self.columns_x_m.len() {
-            let (p, pv) = host.point([self.columns_x_m[k], self.surface_y_m]);
+            let (p, pv) = host.point_with_sin_cos(s, c, [self.columns_x_m[k], self.surface_y_m]);
             for j in 0..self.layers {
                 let i = k * self.layers + j;
                 let (y, vy, vx) = (q[2 * i + 1], v[2 * i + 1], v[2 * i]);

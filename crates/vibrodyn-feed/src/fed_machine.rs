@@ -282,7 +282,7 @@ impl SecondOrderSystem for FedMachine<'_> {
             let host = Self::host_state(&self.dynamics, a.host);
             let m = a.feed.dof();
             let r = a.offset..a.offset + m;
-            a.feed.accept_step(&host, &q[r.clone()], &v[r]);
+            a.feed.accept_step_at(t, &host, &q[r.clone()], &v[r]);
         }
     }
 

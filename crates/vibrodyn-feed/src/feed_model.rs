@@ -17,6 +17,12 @@ impl HostState {
     /// World position and velocity of the host point `local` (host frame, from the centre of mass).
     pub fn point(&self, local: [f64; 2]) -> ([f64; 2], [f64; 2]) {
         let (s, c) = self.angle_rad.sin_cos();
+        self.point_with_sin_cos(s, c, local)
+    }
+
+    /// [`HostState::point`] with `sin` and `cos` of the host's angle given (for loops over many
+    /// points).
+    pub fn point_with_sin_cos(&self, s: f64, c: f64, local: [f64; 2]) -> ([f64; 2], [f64; 2]) {
         let d = [c * local[0] - s * local[1], s * local[0] + c * local[1]];
         let w = self.angular_velocity_rad_s;
         (
@@ -92,6 +98,14 @@ pub trait FeedModel: std::fmt::Debug + Send {
     /// Default: nothing.
     fn accept_step(&mut self, host: &HostState, q: &[f64], v: &[f64]) {
         let _ = (host, q, v);
+    }
+
+    /// [`FeedModel::accept_step`] with the accepted time `t`, s, for feeds that advance their
+    /// own dynamics in time (a rapier bed steps when the machine has advanced by its time step).
+    /// Default: [`FeedModel::accept_step`].
+    fn accept_step_at(&mut self, t: f64, host: &HostState, q: &[f64], v: &[f64]) {
+        let _ = t;
+        self.accept_step(host, q, v);
     }
 
     /// Kinetic plus gravitational energy of the feed, J (contact energy is not a state function

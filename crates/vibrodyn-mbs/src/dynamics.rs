@@ -187,22 +187,26 @@ impl Dynamics {
 /// In-place Cholesky factorisation (lower triangle holds L); false if not positive definite.
 fn cholesky_in_place(a: &mut DMatrix<f64>) -> bool {
     let n = a.nrows();
+    // Column-major storage: element (i, k) at k * n + i. Row j of L is read along k with stride
+    // n; the slices below keep the bounds checks out of the inner loops.
+    let m = a.as_mut_slice();
     for j in 0..n {
-        let mut d = a[(j, j)];
+        let mut d = m[j * n + j];
         for k in 0..j {
-            d -= a[(j, k)] * a[(j, k)];
+            let ljk = m[k * n + j];
+            d -= ljk * ljk;
         }
         if !(d > 0.0 && d.is_finite()) {
             return false;
         }
         let l = d.sqrt();
-        a[(j, j)] = l;
+        m[j * n + j] = l;
         for i in j + 1..n {
-            let mut s = a[(i, j)];
+            let mut s = m[j * n + i];
             for k in 0..j {
-                s -= a[(i, k)] * a[(j, k)];
+                s -= m[k * n + i] * m[k * n + j];
             }
-            a[(i, j)] = s / l;
+            m[j * n + i] = s / l;
         }
     }
     true
@@ -211,19 +215,21 @@ fn cholesky_in_place(a: &mut DMatrix<f64>) -> bool {
 /// Solves `L L^T x = b` in place with the factor of [`cholesky_in_place`].
 fn cholesky_solve(l: &DMatrix<f64>, b: &mut [f64]) {
     let n = b.len();
+    let m = l.as_slice();
     for i in 0..n {
         let mut s = b[i];
         for k in 0..i {
-            s -= l[(i, k)] * b[k];
+            s -= m[k * n + i] * b[k];
         }
-        b[i] = s / l[(i, i)];
+        b[i] = s / m[i * n + i];
     }
     for i in (0..n).rev() {
         let mut s = b[i];
+        let col = &m[i * n..(i + 1) * n];
         for k in i + 1..n {
-            s -= l[(k, i)] * b[k];
+            s -= col[k] * b[k];
         }
-        b[i] = s / l[(i, i)];
+        b[i] = s / col[i];
     }
 }
 

@@ -1,0 +1,136 @@
+//! The rapier bed as a feed model: no coordinates in the machine's state; rapier steps when the
+//! machine has advanced by its time step.
+
+use vibrodyn_feed::{FeedModel, FeedPower, HostLoad, HostState};
+
+use crate::bed::RapierBed;
+use crate::world::{RapierWorld, StepLoad};
+
+/// A settled rapier bed on a host body. Its load on the host is constant between rapier steps:
+/// the mean of the last step (the settled weight before the first).
+#[derive(Debug)]
+pub struct RapierBedFeed {
+    name: String,
+    bed: RapierBed,
+    world: Option<RapierWorld>,
+    load: StepLoad,
+    /// Time of the last rapier step (or of the placement), s.
+    last_step_t: f64,
+}
+
+impl RapierBedFeed {
+    /// The feed `name` that starts from the settled `bed`.
+    pub fn new(name: &str, bed: RapierBed) -> Self {
+        RapierBedFeed {
+            name: name.to_string(),
+            bed,
+            world: None,
+            load: StepLoad::default(),
+            last_step_t: 0.0,
+        }
+    }
+
+    /// The settled bed.
+    pub fn bed(&self) -> &RapierBed {
+        &self.bed
+    }
+
+    /// The world, once placed on the host (by the first evaluation).
+    pub fn world(&self) -> Option<&RapierWorld> {
+        self.world.as_ref()
+    }
+
+    /// Places the settled bed on the host at `host` (time `t`), with the settled weight as load.
+    fn place(&mut self, t: f64, host: &HostState) {
+        let world = self.bed.world_at(host);
+        let c = world.centre_of_mass_m();
+        let g = self.bed.spec.gravity_m_s2;
+        let m = world.mass_kg();
+        let f = [m * g[0], m * g[1]];
+        let arm = [c[0] - host.position_m[0], c[1] - host.position_m[1]];
+        self.load = StepLoad {
+            force_n: f,
+            torque_n_m: arm[0] * f[1] - arm[1] * f[0],
+            dissipation_w: 0.0,
+        };
+        self.last_step_t = t;
+        self.world = Some(world);
+    }
+
+    fn host_load(&self) -> HostLoad {
+        HostLoad {
+            force_n: self.load.force_n,
+            torque_n_m: self.load.torque_n_m,
+        }
+    }
+}
+
+impl FeedModel for RapierBedFeed {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// None: the balls live in rapier's world, not in the machine's state.
+    fn dof(&self) -> usize {
+        0
+    }
+
+    fn coordinate_name(&self, i: usize) -> String {
+        format!("{}.none{i}", self.name)
+    }
+
+    fn initial_state(&self, _host: &HostState, _gravity_m_s2: [f64; 2]) -> (Vec<f64>, Vec<f64>) {
+        (Vec::new(), Vec::new())
+    }
+
+    /// The load of the last rapier step (held over the machine's stages and steps).
+    fn evaluate(
+        &mut self,
+        t: f64,
+        host: &HostState,
+        _gravity_m_s2: [f64; 2],
+        _q: &[f64],
+        _v: &[f64],
+        _a: &mut [f64],
+    ) -> HostLoad {
+        if self.world.is_none() {
+            self.place(t, host);
+        }
+        self.host_load()
+    }
+
+    /// `contact_w`: the power the bed dissipated in its last rapier step (rapier's contacts
+    /// keep no elastic energy worth counting).
+    fn power(&mut self, _host: &HostState, _q: &[f64], _v: &[f64]) -> FeedPower {
+        FeedPower {
+            contact_w: self.load.dissipation_w,
+            friction_w: 0.0,
+        }
+    }
+
+    fn accept_step_at(&mut self, t: f64, host: &HostState, _q: &[f64], _v: &[f64]) {
+        if self.world.is_none() {
+            self.place(t, host);
+            return;
+        }
+        let dt = self.bed.spec.time_step_s;
+        if t - self.last_step_t >= dt * (1.0 - 1e-6) {
+            if let Some(world) = self.world.as_mut() {
+                self.load = world.step(host);
+            }
+            self.last_step_t += dt;
+        }
+    }
+
+    fn energy(&self, _gravity_m_s2: [f64; 2], _q: &[f64], _v: &[f64]) -> f64 {
+        self.world.as_ref().map_or(0.0, RapierWorld::energy_j)
+    }
+
+    fn mass_kg(&self) -> f64 {
+        self.bed.mass_kg()
+    }
+
+    fn centre_of_mass(&self, _q: &[f64]) -> Option<[f64; 2]> {
+        self.world.as_ref().map(RapierWorld::centre_of_mass_m)
+    }
+}
