@@ -13,12 +13,14 @@ pub fn default_feeder_path() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/feeder_frahm.toml")
 }
 
-/// Integrates `machine` for `seconds` of simulated time from its linear start with `scheme`.
+/// Integrates `machine` for `seconds` of simulated time from its linear start with `scheme`;
+/// returns the wall time of the integration alone, s (the machine's compilation, the linear
+/// start and the feed's initial state are set up before the clock starts).
 fn integrate_plain(
     machine: &MachineDescription,
     scheme: &Scheme,
     seconds: f64,
-) -> Result<(), String> {
+) -> Result<f64, String> {
     let (model, columns) = build_machine(machine).map_err(|e| e.to_string())?;
     let start = linear_start(machine, 106.0).map_err(|e| e.to_string())?;
     let (qm, vm) = start.state_for(&model, 0.0);
@@ -28,6 +30,7 @@ fn integrate_plain(
     }
     let (q, v) = system.initial_state(&qm, &vm);
     let mut state = State::new(q, v);
+    let clock = std::time::Instant::now();
     integrate(
         &mut system,
         scheme,
@@ -37,7 +40,22 @@ fn integrate_plain(
         &mut NoObserver,
     )
     .map_err(|e| e.to_string())?;
-    Ok(())
+    Ok(clock.elapsed().as_secs_f64())
+}
+
+/// The median of `repeats` integration times of [`integrate_plain`], s.
+fn median_integration_s(
+    repeats: usize,
+    machine: &MachineDescription,
+    scheme: &Scheme,
+    seconds: f64,
+) -> Result<f64, String> {
+    let mut times = Vec::with_capacity(repeats.max(1));
+    for _ in 0..repeats.max(1) {
+        times.push(integrate_plain(machine, scheme, seconds)?);
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(times[times.len() / 2])
 }
 
 /// The report: speed with and without feed at two steps, and one steady state.
@@ -45,30 +63,32 @@ pub fn report(path: &Path, repeats: usize) -> Result<String, String> {
     let machine = MachineDescription::from_path(path).map_err(|e| e.to_string())?;
     let mut bare = machine.clone();
     bare.feeds.clear();
-    let seconds = 1.0;
+    let seconds = 2.0;
     let mut out = format!(
-        "feeder speed on one core ({}; {seconds} s simulated per timing, median of {repeats})\n",
+        "feeder speed on one core ({}; {seconds} s simulated per timing, median of {repeats}; the \
+         integration alone, set-up excluded)\n",
         path.display()
     );
-    out.push_str("scheme                    | no feed [sim s / wall s] | 5 x 4 columns [sim s / wall s] | cost ratio\n");
+    out.push_str("scheme                      | no feed [sim s / wall s] | 5 x 4 columns [sim s / wall s] | cost ratio\n");
     for text in [
+        "rkc:step_s=3.5e-5,stages=3",
         "rk4:step_s=3.5e-5",
         "rk4:step_s=2.5e-5",
         "rk4:step_s=1.25e-5",
         "dopri5:rtol=1e-6,atol=1e-9",
     ] {
         let scheme: Scheme = text.parse().map_err(|e| format!("{text}: {e}"))?;
-        let t_bare = median_seconds(repeats, || integrate_plain(&bare, &scheme, seconds))?;
-        let t_fed = median_seconds(repeats, || integrate_plain(&machine, &scheme, seconds))?;
+        let t_bare = median_integration_s(repeats, &bare, &scheme, seconds)?;
+        let t_fed = median_integration_s(repeats, &machine, &scheme, seconds)?;
         out.push_str(&format!(
-            "{text:<25} | {:>24.1} | {:>30.1} | {:>10.2}\n",
+            "{text:<27} | {:>24.1} | {:>30.1} | {:>10.2}\n",
             seconds / t_bare,
             seconds / t_fed,
             t_fed / t_bare
         ));
     }
-    // The validation sweep's step (3.5e-5 s, validation/src/feeder.rs) and the library default.
-    for scheme in ["rk4:step_s=3.5e-5", "rk4:step_s=2.5e-5"] {
+    // The validation sweep's scheme (validation/src/feeder.rs) and the library default.
+    for scheme in ["rkc:step_s=3.5e-5,stages=3", "rk4:step_s=2.5e-5"] {
         let options = SteadyStateOptions {
             scheme: scheme.into(),
             ..SteadyStateOptions::default()

@@ -332,6 +332,7 @@ impl Study {
                 };
                 vec![
                     Sweep::steps("rk4", p("rk4"), &halvings(2e-4, 7)),
+                    Sweep::steps("rkc(3)", p("rkc:stages=3"), &halvings(2e-4, 7)),
                     Sweep::steps("velocity_verlet", p("velocity_verlet"), &halvings(1e-4, 7)),
                     Sweep::steps(
                         "symplectic_euler",

@@ -17,12 +17,18 @@ use vibrodyn_plot::{LinePlot, Series};
 const THROWS: [f64; 6] = [1.2, 1.4, 1.6, 1.9, 2.2, 2.7];
 /// Feed masses of Figs. 6 and 7, kg.
 const MASSES: [f64; 2] = [800.0, 400.0];
-/// The sweep's scheme: RK4 at 3.5e-5 s, about the largest step at which halving it changes the
-/// force at the minimum of the 800 kg, K = 1.4 curve (the most sensitive point) by less than 1 %
-/// (the "Step choice" table), checked below on the whole K = 1.4 and 2.2 curves of both masses.
-const SWEEP_SCHEME: &str = "rk4:step_s=3.5e-5";
+/// The sweep's scheme: three-stage RKC at 3.5e-5 s (docs/integrators.md: its long real
+/// stability interval takes the stiff regularised contact rates with three evaluations per step
+/// against RK4's four), about the largest step at which halving it changes the force at the
+/// minimum of the 800 kg, K = 1.4 curve (the most sensitive point) by less than 1 % (the "Step
+/// choice" table), checked below on the whole K = 1.4 and 2.2 curves of both masses.
+const SWEEP_SCHEME: &str = "rkc:step_s=3.5e-5,stages=3";
 /// Half the sweep's step, for the step-convergence checks.
-const HALF_STEP_SCHEME: &str = "rk4:step_s=1.75e-5";
+const HALF_STEP_SCHEME: &str = "rkc:step_s=1.75e-5,stages=3";
+/// The sweep's scheme at step `h` (for the step-choice table).
+fn sweep_scheme_at(h: f64) -> String {
+    format!("rkc:step_s={h:e},stages=3")
+}
 /// Steps of the step-choice table, s.
 const CANDIDATE_STEPS_S: [f64; 5] = [5e-5, 4e-5, 3.5e-5, 3e-5, 2.5e-5];
 /// Throw coefficients whose whole curves are rerun at half the step.
@@ -592,8 +598,8 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
     let mut conv = Table::new(&[
         "K",
         "w_ss [rad/s]",
-        "force, h = 3.5e-5 s [N]",
-        "force, h = 1.75e-5 s [N]",
+        "force, sweep's step [N]",
+        "force, half step [N]",
         "change",
         "force, long plain run [N]",
         "engine vs plain",
@@ -679,7 +685,7 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
         .map(|&h| {
             let at = |step: f64| {
                 let o = SteadyStateOptions {
-                    scheme: format!("rk4:step_s={step:e}"),
+                    scheme: sweep_scheme_at(step),
                     ..options.clone()
                 };
                 run_point(&machine, &sensitive, &o).map_err(|e| e.to_string())
@@ -701,9 +707,10 @@ pub fn run(examples: &Path, out: &Path, full: bool) -> StudyResult<String> {
     writeln!(
         md,
         "\n## Step choice (800 kg, K = 1.4, w_ss = 104.5 rad/s, near the force minimum)\n\n\
-         The change halves with the step (first-order convergence: the regularised friction and the \
-         branch switch of eq. 7 have kinks that RK4 steps across). The sweep uses {SWEEP_SCHEME}, \
-         the largest step of the table whose change stays below 1 %.\n"
+         The sweep's scheme at several steps. The change shrinks about linearly with the step \
+         (first-order convergence: the regularised friction and the branch switch of eq. 7 have \
+         kinks that the steps cross). The sweep uses {SWEEP_SCHEME}, the largest step of the \
+         table whose change stays below 1 %.\n"
     )?;
     md.push_str(&choice.markdown());
 

@@ -236,10 +236,9 @@ pub fn check_history_steps(machine: &MachineDescription, scheme: &Scheme) -> Res
         let FeedDescription::ParticleBed(b) = feed else {
             continue;
         };
-        let step = match scheme {
-            Scheme::Rk4(c) | Scheme::SymplecticEuler(c) | Scheme::VelocityVerlet(c) => c.step_s,
-            Scheme::HhtAlpha(c) => c.step_s,
-            Scheme::Dopri5(_) => {
+        let step = match scheme.step_s() {
+            Some(step) => step,
+            None => {
                 return Err(format!(
                     "feed[{i}] `{}` (particle_bed) advances its tangential contact history by \
                      time_step_s = {} s per step; the adaptive scheme `{scheme}` changes its \

@@ -10,6 +10,7 @@ use crate::hht_alpha::HhtAlpha;
 use crate::observer::Observer;
 use crate::options::RunOptions;
 use crate::rk4::Rk4;
+use crate::rkc::Rkc;
 use crate::scheme::Scheme;
 use crate::state::State;
 use crate::stats::Stats;
@@ -37,6 +38,7 @@ pub struct Outcome {
 
 enum Engine {
     Rk4(Rk4),
+    Rkc(Rkc),
     SymplecticEuler(SymplecticEuler),
     VelocityVerlet(VelocityVerlet),
     Dopri5(Box<Dopri5>),
@@ -55,6 +57,7 @@ impl FixedStepScheme for Engine {
     ) -> Result<(), StepFailure> {
         match self {
             Engine::Rk4(s) => s.step(system, t, h, q, v, stats),
+            Engine::Rkc(s) => s.step(system, t, h, q, v, stats),
             Engine::SymplecticEuler(s) => s.step(system, t, h, q, v, stats),
             Engine::VelocityVerlet(s) => s.step(system, t, h, q, v, stats),
             Engine::HhtAlpha(s) => s.step(system, t, h, q, v, stats),
@@ -65,6 +68,7 @@ impl FixedStepScheme for Engine {
     fn reset(&mut self) {
         match self {
             Engine::Rk4(s) => s.reset(),
+            Engine::Rkc(s) => s.reset(),
             Engine::SymplecticEuler(s) => s.reset(),
             Engine::VelocityVerlet(s) => s.reset(),
             Engine::HhtAlpha(s) => s.reset(),
@@ -127,6 +131,7 @@ impl Integrator {
         scheme.validate()?;
         let engine = match &scheme {
             Scheme::Rk4(_) => Engine::Rk4(Rk4::new(2 * dof)),
+            Scheme::Rkc(c) => Engine::Rkc(Rkc::new(c.stages, dof)),
             Scheme::SymplecticEuler(_) => Engine::SymplecticEuler(SymplecticEuler::new(dof)),
             Scheme::VelocityVerlet(_) => Engine::VelocityVerlet(VelocityVerlet::new(dof)),
             Scheme::Dopri5(c) => Engine::Dopri5(Box::new(Dopri5::new(*c, 2 * dof))),

@@ -17,7 +17,7 @@ pub enum ConfigError {
         rule: &'static str,
     },
     /// The scheme name is not known.
-    #[error("unknown integration scheme `{name}` (known: rk4, symplectic_euler, velocity_verlet, dopri5, hht_alpha)")]
+    #[error("unknown integration scheme `{name}` (known: rk4, rkc, symplectic_euler, velocity_verlet, dopri5, hht_alpha)")]
     UnknownScheme {
         /// The name given.
         name: String,

@@ -4,11 +4,8 @@
 //! `k4 = f(t + h, y + h k3)`, `y1 = y + h/6 (k1 + 2 k2 + 2 k3 + k4)`.
 //! Order 4, 4 evaluations per step, not symplectic (energy drifts).
 
-use crate::error::StepFailure;
-use crate::first_order::{FirstOrderSystem, FirstOrderView};
+use crate::first_order::FirstOrderSystem;
 use crate::stats::Stats;
-use crate::stepper::FixedStepScheme;
-use crate::system::SecondOrderSystem;
 
 /// RK4 work buffers for a first-order dimension `2 n`.
 #[derive(Debug, Clone)]
@@ -66,24 +63,4 @@ impl Rk4 {
     }
 }
 
-impl FixedStepScheme for Rk4 {
-    fn step<S: SecondOrderSystem + ?Sized>(
-        &mut self,
-        system: &mut S,
-        t: f64,
-        h: f64,
-        q: &mut [f64],
-        v: &mut [f64],
-        stats: &mut Stats,
-    ) -> Result<(), StepFailure> {
-        let n = q.len();
-        let mut y = std::mem::take(&mut self.y);
-        y[..n].copy_from_slice(q);
-        y[n..].copy_from_slice(v);
-        self.step_first_order(&mut FirstOrderView::new(system), t, h, &mut y, stats);
-        q.copy_from_slice(&y[..n]);
-        v.copy_from_slice(&y[n..]);
-        self.y = y;
-        Ok(())
-    }
-}
+crate::stepper::fixed_step_on_first_order_view!(Rk4);

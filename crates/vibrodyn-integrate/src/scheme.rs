@@ -31,6 +31,60 @@ impl Default for FixedStepConfig {
     }
 }
 
+/// Config of the damped Runge–Kutta–Chebyshev scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RkcConfig {
+    /// Step size in seconds (default `1e-4`).
+    pub step_s: f64,
+    /// Stages, one evaluation each (default 3; 2 is Heun's method).
+    pub stages: usize,
+}
+
+impl Default for RkcConfig {
+    fn default() -> Self {
+        Self {
+            step_s: 1e-4,
+            stages: 3,
+        }
+    }
+}
+
+const RKC_KEYS: &str = "step_s, stages";
+
+impl RkcConfig {
+    /// Checks every rule; the error names the key.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        positive("step_s", self.step_s)?;
+        check(
+            "stages",
+            self.stages as f64,
+            (2..=64).contains(&self.stages),
+            "must be in 2..=64",
+        )
+    }
+
+    fn set(&mut self, key: &str, value: &str) -> Result<(), ConfigError> {
+        match key {
+            "step_s" => self.step_s = parse_f64(key, value)?,
+            "stages" => {
+                self.stages = value.parse().map_err(|_| ConfigError::BadValue {
+                    key: key.to_string(),
+                    value: value.to_string(),
+                })?
+            }
+            _ => {
+                return Err(ConfigError::UnknownKey {
+                    scheme: "rkc",
+                    key: key.to_string(),
+                    allowed: RKC_KEYS,
+                })
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Config of the adaptive Dormand–Prince 5(4) scheme.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -124,6 +178,8 @@ impl HhtAlphaConfig {
 pub enum Scheme {
     /// Classic fourth-order Runge–Kutta on `y = [q, v]`.
     Rk4(FixedStepConfig),
+    /// Damped Runge–Kutta–Chebyshev of order 2 ([`crate::rkc`]): long real stability interval.
+    Rkc(RkcConfig),
     /// Semi-implicit (symplectic) Euler: kick then drift.
     SymplecticEuler(FixedStepConfig),
     /// Velocity Verlet (kick-drift-kick).
@@ -139,6 +195,7 @@ pub enum Scheme {
 #[serde(tag = "scheme", rename_all = "snake_case")]
 enum RawScheme {
     Rk4(FixedStepConfig),
+    Rkc(RkcConfig),
     SymplecticEuler(FixedStepConfig),
     VelocityVerlet(FixedStepConfig),
     Dopri5(Dopri5Config),
@@ -150,6 +207,7 @@ impl TryFrom<RawScheme> for Scheme {
     fn try_from(raw: RawScheme) -> Result<Self, ConfigError> {
         let s = match raw {
             RawScheme::Rk4(c) => Scheme::Rk4(c),
+            RawScheme::Rkc(c) => Scheme::Rkc(c),
             RawScheme::SymplecticEuler(c) => Scheme::SymplecticEuler(c),
             RawScheme::VelocityVerlet(c) => Scheme::VelocityVerlet(c),
             RawScheme::Dopri5(c) => Scheme::Dopri5(c),
@@ -349,8 +407,9 @@ impl HhtAlphaConfig {
 
 impl Scheme {
     /// All scheme names, as used in configs and on the command line.
-    pub const NAMES: [&'static str; 5] = [
+    pub const NAMES: [&'static str; 6] = [
         "rk4",
+        "rkc",
         "symplectic_euler",
         "velocity_verlet",
         "dopri5",
@@ -361,6 +420,7 @@ impl Scheme {
     pub fn from_name(name: &str) -> Result<Self, ConfigError> {
         Ok(match name {
             "rk4" => Scheme::Rk4(FixedStepConfig::default()),
+            "rkc" => Scheme::Rkc(RkcConfig::default()),
             "symplectic_euler" => Scheme::SymplecticEuler(FixedStepConfig::default()),
             "velocity_verlet" => Scheme::VelocityVerlet(FixedStepConfig::default()),
             "dopri5" => Scheme::Dopri5(Dopri5Config::default()),
@@ -377,6 +437,7 @@ impl Scheme {
     pub fn name(&self) -> &'static str {
         match self {
             Scheme::Rk4(_) => "rk4",
+            Scheme::Rkc(_) => "rkc",
             Scheme::SymplecticEuler(_) => "symplectic_euler",
             Scheme::VelocityVerlet(_) => "velocity_verlet",
             Scheme::Dopri5(_) => "dopri5",
@@ -391,6 +452,7 @@ impl Scheme {
                 Some(c.step_s)
             }
             Scheme::HhtAlpha(c) => Some(c.step_s),
+            Scheme::Rkc(c) => Some(c.step_s),
             Scheme::Dopri5(_) => None,
         }
     }
@@ -406,6 +468,7 @@ impl Scheme {
             Scheme::Rk4(c) | Scheme::SymplecticEuler(c) | Scheme::VelocityVerlet(c) => c.validate(),
             Scheme::Dopri5(c) => c.validate(),
             Scheme::HhtAlpha(c) => c.validate(),
+            Scheme::Rkc(c) => c.validate(),
         }
     }
 
@@ -413,6 +476,7 @@ impl Scheme {
     pub fn set(&mut self, key: &str, value: &str) -> Result<(), ConfigError> {
         match self {
             Scheme::Rk4(c) => c.set("rk4", key, value),
+            Scheme::Rkc(c) => c.set(key, value),
             Scheme::SymplecticEuler(c) => c.set("symplectic_euler", key, value),
             Scheme::VelocityVerlet(c) => c.set("velocity_verlet", key, value),
             Scheme::Dopri5(c) => c.set(key, value),
@@ -462,6 +526,7 @@ impl fmt::Display for Scheme {
                 }
                 Ok(())
             }
+            Scheme::Rkc(c) => write!(f, "step_s={:e},stages={}", c.step_s, c.stages),
             Scheme::HhtAlpha(c) => {
                 write!(
                     f,

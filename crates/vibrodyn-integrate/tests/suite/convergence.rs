@@ -87,3 +87,43 @@ fn hht_alpha_is_second_order() {
         assert!((p - 2.0).abs() < 0.2, "alpha {alpha}: order {p}");
     }
 }
+
+#[test]
+fn rkc_is_second_order_for_any_number_of_stages() {
+    for stages in [2, 3, 5] {
+        let name = format!("rkc:stages={stages}");
+        let p = order_on_oscillator(&name, &[0.1, 0.05, 0.025, 0.0125]);
+        assert!((p - 2.0).abs() < 0.2, "{stages} stages: order {p}");
+        let p = order_on_duffing(&name, &[0.1, 0.05, 0.025, 0.0125]);
+        assert!((p - 2.0).abs() < 0.2, "{stages} stages: order {p}");
+    }
+}
+
+/// A stiff damped mode, `x'' = -c x'` with `c h = 5`: RK4 (stable to `c h` = 2.79) blows up,
+/// three RKC stages (stable to about 5.9) decay.
+#[test]
+fn rkc_takes_a_stiff_damped_mode_that_rk4_cannot() {
+    let osc = Oscillator {
+        omega: 1.0,
+        zeta: 5000.0,
+    };
+    // c = 2 zeta omega = 1e4 1/s; h = 5e-4 s gives c h = 5.
+    let (s, _) = run(
+        &mut osc.clone(),
+        "rkc:step_s=5e-4,stages=3",
+        0.5,
+        &[0.0],
+        &[1.0],
+    );
+    assert!(s.v[0].abs() < 1e-3, "RKC velocity {}", s.v[0]);
+    let mut blown = osc;
+    let rk4 = vibrodyn_integrate::integrate(
+        &mut blown,
+        &"rk4:step_s=5e-4".parse().unwrap(),
+        0.0,
+        0.5,
+        &mut vibrodyn_integrate::State::new(vec![0.0], vec![1.0]),
+        &mut vibrodyn_integrate::NoObserver,
+    );
+    assert!(rk4.is_err(), "RK4 at c h = 5 must diverge");
+}
