@@ -53,7 +53,8 @@ pub struct ControlArgs {
 /// How the steady state of every point is sought (shared by `sweep` and `tune`).
 #[derive(Debug, Clone, clap::Args)]
 pub struct SteadyArgs {
-    /// Integration scheme, e.g. `rk4:step_s=2.5e-5` or `dopri5:rtol=1e-6`.
+    /// Integration scheme, e.g. `rk4:step_s=2.5e-5`, `rkc:step_s=3.5e-5,stages=3` (the validation
+    /// sweep's, docs/integrators.md) or `dopri5:rtol=1e-6`.
     #[arg(long, default_value = "rk4:step_s=2.5e-5")]
     pub scheme: String,
     /// Largest simulated time of one point, s.
