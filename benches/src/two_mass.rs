@@ -22,8 +22,9 @@ pub const STEPS: u64 = 1000;
 /// The benchmarked schemes in the `FromStr` syntax of [`Scheme`], all with a step of
 /// [`STEP_S`]. dopri5 is adaptive: its first and largest step are pinned to [`STEP_S`] so that it
 /// takes the same [`STEPS`] steps and its cost per step is comparable.
-pub const SCHEMES: [&str; 5] = [
+pub const SCHEMES: [&str; 6] = [
     "rk4:step_s=1e-4",
+    "rkc:step_s=1e-4,stages=3",
     "symplectic_euler:step_s=1e-4",
     "velocity_verlet:step_s=1e-4",
     "dopri5:initial_step_s=1e-4,max_step_s=1e-4",

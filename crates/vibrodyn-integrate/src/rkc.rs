@@ -180,13 +180,13 @@ mod tests {
         // Order 2: R(z) = 1 + z + z^2/2 + O(z^3).
         let z = 1e-3;
         assert!((three.amplification(z) - (1.0 + z + 0.5 * z * z)).abs() < 1e-9);
-        // Stable to about -0.65 s^2 = -5.9 (RK4: -2.79).
+        // Stable to -6.18 with eps = 2/13 (about -0.69 s^2; RK4: -2.79).
         let edge = (1..=800)
             .map(|k| -0.01 * k as f64)
             .take_while(|&z| three.amplification(z).abs() <= 1.0)
             .last()
             .unwrap();
-        assert!(edge < -5.0, "stability edge {edge}");
+        assert!((edge + 6.18).abs() < 0.02, "stability edge {edge}");
         // The stage times end at the step's end.
         assert!((three.stages.last().unwrap().c - 1.0).abs() < 1e-12);
     }

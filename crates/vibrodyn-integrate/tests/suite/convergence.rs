@@ -100,7 +100,7 @@ fn rkc_is_second_order_for_any_number_of_stages() {
 }
 
 /// A stiff damped mode, `x'' = -c x'` with `c h = 5`: RK4 (stable to `c h` = 2.79) blows up,
-/// three RKC stages (stable to about 5.9) decay.
+/// three RKC stages (stable to 6.18) decay.
 #[test]
 fn rkc_takes_a_stiff_damped_mode_that_rk4_cannot() {
     let osc = Oscillator {
@@ -126,4 +126,40 @@ fn rkc_takes_a_stiff_damped_mode_that_rk4_cannot() {
         &mut vibrodyn_integrate::NoObserver,
     );
     assert!(rk4.is_err(), "RK4 at c h = 5 must diverge");
+}
+
+/// A forced oscillator `x'' = -x - 0.1 x' + cos(3 t)`: the forcing enters at the stages' times,
+/// so the order checks RKC's stage-time recursion `c_j` too.
+struct Forced;
+
+impl vibrodyn_integrate::SecondOrderSystem for Forced {
+    fn dof(&self) -> usize {
+        1
+    }
+    fn acceleration(&mut self, t: f64, q: &[f64], v: &[f64], a: &mut [f64]) {
+        a[0] = -q[0] - 0.1 * v[0] + (3.0 * t).cos();
+    }
+}
+
+#[test]
+fn rkc_is_second_order_with_time_dependent_forcing() {
+    let t_end = 4.0;
+    let (reference, _) = run(&mut Forced, "rk4:step_s=1e-4", t_end, &[0.0], &[0.0]);
+    for stages in [3, 6] {
+        let hs = [0.04, 0.02, 0.01, 0.005];
+        let errs: Vec<f64> = hs
+            .iter()
+            .map(|h| {
+                let name = format!("rkc:step_s={h},stages={stages}");
+                let (s, _) = run(&mut Forced, &name, t_end, &[0.0], &[0.0]);
+                ((s.q[0] - reference.q[0]).powi(2) + (s.v[0] - reference.v[0]).powi(2)).sqrt()
+            })
+            .collect();
+        let p = slope(&hs, &errs);
+        eprintln!(
+            "forced oscillator rkc({stages}): errors {}, order {p:.3}",
+            sci(&errs)
+        );
+        assert!((p - 2.0).abs() < 0.2, "{stages} stages: order {p}");
+    }
 }
