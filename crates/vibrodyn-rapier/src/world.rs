@@ -149,7 +149,15 @@ impl RapierWorld {
                     .build(),
             );
             colliders.insert_with_parent(
-                material(ColliderBuilder::ball(particles.radius_m[k])).mass(particles.mass_kg[k]),
+                // The particle's own mass and moment of inertia (a disc's m r^2 / 2 or an in-plane
+                // sphere's 2/5 m r^2), not rapier's default from the shape.
+                material(ColliderBuilder::ball(particles.radius_m[k])).mass_properties(
+                    MassProperties::new(
+                        Vector::ZERO,
+                        particles.mass_kg[k],
+                        particles.inertia_kg_m2[k],
+                    ),
+                ),
                 h,
                 &mut bodies,
             );

@@ -144,3 +144,43 @@ fn shaken_bed_passes_its_weight_on_average() {
     let dissipation = feed.power(&HostState::default(), &[], &[]).contact_w;
     assert!(dissipation.is_finite());
 }
+
+/// A ball of in-plane-sphere inertia (2/5 m r^2) hits the floor sliding: friction spins it up.
+/// About the contact point neither the floor's forces nor gravity have a moment, so
+/// `I w - m r v_x` is conserved; it is only if rapier integrates the particle's own inertia
+/// (not a disc's 1/2 m r^2 from the shape).
+#[test]
+fn a_sliding_impact_keeps_the_angular_momentum_about_the_contact_point() {
+    let mut s = spec(1, TroughEnds::Walls { height_m: 0.2 }, 0.5);
+    s.fill.mass_model = MassModel::Sphere {
+        density_kg_m3: 2500.0,
+    };
+    let filled = s.fill.generate().unwrap();
+    let (r, m, inertia) = (
+        filled.particles.radius_m[0],
+        filled.particles.mass_kg[0],
+        filled.particles.inertia_kg_m2[0],
+    );
+    assert!((inertia / (0.4 * m * r * r) - 1.0).abs() < 1e-12);
+    let q = vec![0.0, r + 1e-3, 0.0];
+    let v = vec![1.0, -0.5, 0.0];
+    let mut world = RapierWorld::new(&s, &filled.particles, &q, &v, &HostState::default());
+    let l = |world: &RapierWorld| {
+        let (_, vel, _, w) = world.ball(0);
+        inertia * w - m * r * vel[0]
+    };
+    let before = l(&world);
+    let mut spun = false;
+    for _ in 0..400 {
+        world.step(&HostState::default());
+        let (_, vel, _, w) = world.ball(0);
+        spun |= w.abs() > 1.0;
+        if spun && vel[1] > 0.0 {
+            break;
+        }
+    }
+    assert!(spun, "friction must spin the ball");
+    let after = l(&world);
+    println!("I w - m r v_x: before {before:.6}, after {after:.6}");
+    assert!((after / before - 1.0).abs() < 1e-2, "{before} -> {after}");
+}
