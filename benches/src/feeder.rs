@@ -54,8 +54,7 @@ fn median_integration_s(
     for _ in 0..repeats.max(1) {
         times.push(integrate_plain(machine, scheme, seconds)?);
     }
-    times.sort_by(f64::total_cmp);
-    Ok(times[times.len() / 2])
+    Ok(crate::timing::median(&mut times))
 }
 
 /// The report: speed with and without feed at two steps, and one steady state.

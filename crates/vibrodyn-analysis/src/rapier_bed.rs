@@ -35,15 +35,13 @@ mod enabled {
     use std::collections::HashMap;
     use std::sync::{Mutex, OnceLock};
 
-    use vibrodyn_dem::{FillAmount, LatticeFill, Trough, TroughEnds};
+    use vibrodyn_dem::{
+        FillAmount, LatticeFill, Trough, TroughEnds, FILL_GAP_FRACTION, FILL_JITTER_FRACTION,
+    };
     use vibrodyn_description::{BedEndsDescription, MachineDescription, RapierBedDescription};
     use vibrodyn_rapier::{RapierBed, RapierBedFeed, RapierBedSpec};
 
     use crate::feeds::{mass_model, radius_distribution, BuildFeedsError};
-
-    /// Lattice spacing margin and jitter of the fill (as the DEM bed's).
-    const FILL_GAP_FRACTION: f64 = 0.05;
-    const FILL_JITTER_FRACTION: f64 = 0.5;
 
     /// The rapier specification of a `rapier_bed` feed.
     pub fn spec(machine: &MachineDescription, bed: &RapierBedDescription) -> RapierBedSpec {

@@ -314,18 +314,16 @@ pub fn steady_state(
                 // energy and centre-of-mass differences span the whole window).
                 let sample = step_index.is_multiple_of(every) || ts >= t_end - 1e-9 * span;
                 step_index += 1;
-                if !sample {
-                    if commit_probe && ts > probe_committed_t {
-                        probe.accept_step(ts, q, v);
-                        probe_committed_t = ts;
-                    }
-                    return ControlFlow::Continue(());
-                }
-                let p = probe.probe(ts, q, v, trough, &mut scratch);
+                // The probe measures before it commits (a particle bed commits the history of
+                // its last evaluation when that was at the accepted state).
+                let p = sample.then(|| probe.probe(ts, q, v, trough, &mut scratch));
                 if commit_probe && ts > probe_committed_t {
                     probe.accept_step(ts, q, v);
                     probe_committed_t = ts;
                 }
+                let Some(p) = p else {
+                    return ControlFlow::Continue(());
+                };
                 acc[0].push(ts, v[rotor]);
                 acc[1].push(ts, p.body.position_m[0]);
                 acc[2].push(ts, p.body.position_m[1]);

@@ -13,9 +13,9 @@ use crate::settle::{settle, SettleOptions, SettleReport};
 use crate::trough::Trough;
 
 /// Lattice spacing of the fill, as a fraction of the largest diameter beyond it.
-const FILL_GAP_FRACTION: f64 = 0.05;
+pub const FILL_GAP_FRACTION: f64 = 0.05;
 /// Jitter of the fill, as a fraction of the free space around each site.
-const FILL_JITTER_FRACTION: f64 = 0.5;
+pub const FILL_JITTER_FRACTION: f64 = 0.5;
 
 /// A particle bed on a trough body.
 #[derive(Debug, Clone, PartialEq)]

@@ -44,7 +44,7 @@ pub mod walls;
 
 pub use bed::DemBed;
 pub use bed_feed::ParticleBedFeed;
-pub use bed_spec::ParticleBedSpec;
+pub use bed_spec::{ParticleBedSpec, FILL_GAP_FRACTION, FILL_JITTER_FRACTION};
 pub use checkpoint::Checkpoint;
 pub use config::BedConfig;
 pub use contact_power::ContactPower;
