@@ -14,6 +14,7 @@ mod fidelity;
 mod fig4;
 mod fig5;
 mod report;
+mod snapshots;
 mod work_precision;
 
 use std::path::PathBuf;
@@ -35,10 +36,11 @@ fn main() -> ExitCode {
             "work_precision",
             "fidelity",
             "control",
+            "snapshots",
         ]
         .contains(&s.as_str())
     }) {
-        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, feeder, feeder_quick, work_precision, fidelity, control, all)");
+        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, feeder, feeder_quick, work_precision, fidelity, control, snapshots, all)");
         return ExitCode::from(2);
     }
     if let Err(e) = std::fs::create_dir_all(&out) {
@@ -108,6 +110,15 @@ fn main() -> ExitCode {
             Ok(summary) => println!("{summary}"),
             Err(e) => {
                 eprintln!("error: control study failed: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    if wanted("snapshots") {
+        match snapshots::run(&out) {
+            Ok(summary) => println!("{summary}"),
+            Err(e) => {
+                eprintln!("error: snapshots study failed: {e}");
                 return ExitCode::FAILURE;
             }
         }

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::sync::{Mutex, OnceLock};
 
 use vibrodyn_dem::{
-    Checkpoint, ContactModel, LammpsGranular, MassModel, ParticleBedFeed, ParticleBedSpec,
+    AreaLaw, Checkpoint, ContactModel, LammpsGranular, MassModel, ParticleBedFeed, ParticleBedSpec,
     RadiusDistribution, Trough, TroughEnds,
 };
 use vibrodyn_description::{
@@ -99,12 +99,21 @@ pub fn mass_model(particle: &ParticleShapeDescription) -> MassModel {
             thickness_m,
         },
         ParticleShapeDescription::Sphere { density_kg_m3 } => MassModel::Sphere { density_kg_m3 },
+        ParticleShapeDescription::Polygon {
+            sides,
+            density_kg_m3,
+            thickness_m,
+        } => MassModel::Polygon {
+            sides,
+            density_kg_m3,
+            thickness_m,
+        },
     }
 }
 
 /// The DEM specification of a `particle_bed` feed (gravity: the machine's, in the host's axes
 /// with the host at angle 0).
-/// Fails only for a bed with neither or both of `contact` and `lammps_granular`, which the
+/// Fails only for a bed without exactly one of `contact`, `lammps_granular` and `area_contact`, which the
 /// description's validation refuses.
 pub fn particle_bed_spec(
     machine: &MachineDescription,
@@ -117,8 +126,17 @@ pub fn particle_bed_spec(
     };
     let radii = radius_distribution(&bed.radii, bed.seed);
     let mass_model = mass_model(&bed.particle);
-    let (pair, wall) = match (&bed.contact, &bed.lammps_granular) {
-        (None, Some(l)) => {
+    let (pair, wall) = match (&bed.contact, &bed.lammps_granular, &bed.area_contact) {
+        (None, None, Some(a)) => {
+            let law = ContactModel::Area(AreaLaw {
+                area_stiffness_n_m3: a.area_stiffness_n_m3,
+                restitution: a.restitution,
+                friction_coefficient: a.friction_coefficient,
+                tangential_stiffness_ratio: a.tangential_stiffness_ratio,
+            });
+            (law, law)
+        }
+        (None, Some(l), None) => {
             let law = ContactModel::Lammps(LammpsGranular {
                 kn_pa: l.kn_pa,
                 kt_pa: l.kt_pa,
@@ -128,14 +146,15 @@ pub fn particle_bed_spec(
             });
             (law, law)
         }
-        (Some(c), None) => (
+        (Some(c), None, None) => (
             ContactModel::Law(*c),
             ContactModel::Law(bed.wall_contact.unwrap_or(*c)),
         ),
         _ => {
             return Err(BuildFeedsError::ParticleBed {
                 feed: bed.name.clone(),
-                message: "key `contact`: give exactly one of `contact` and `lammps_granular`"
+                message: "key `contact`: give exactly one of `contact`, `lammps_granular` and \
+                          `area_contact`"
                     .into(),
             })
         }

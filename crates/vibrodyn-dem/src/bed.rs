@@ -7,7 +7,6 @@ use crate::error::DemError;
 use crate::forces::ForceEngine;
 use crate::frame::{WallFrame, WallLoad};
 use crate::history::remap;
-use crate::neighbor::min_image;
 use crate::particles::Particles;
 use crate::stats;
 use crate::verlet;
@@ -242,29 +241,8 @@ impl DemBed {
     /// Elastic energy \[J\] stored in all contacts (pairs and walls at `frame`) on the loading
     /// branch of the laws: for energy-conservation checks.
     pub fn elastic_energy_j(&mut self, frame: &WallFrame) -> f64 {
-        self.engine.update_neighbors(&self.q, &self.particles);
-        let r = &self.particles.radius_m;
-        let q = &self.q;
-        let mut e = 0.0;
-        for p in &self.engine.neighbors.pairs {
-            let (i, j) = (p[0] as usize, p[1] as usize);
-            let dx = min_image(q[3 * i] - q[3 * j], self.config.periodic_x_m);
-            let dy = q[3 * i + 1] - q[3 * j + 1];
-            let delta = r[i] + r[j] - (dx * dx + dy * dy).sqrt();
-            e += self
-                .config
-                .pair_law
-                .elastic_energy_j(delta, r[i] * r[j] / (r[i] + r[j]));
-        }
-        for w in &self.config.walls {
-            let ww = w.to_world(frame);
-            for k in 0..self.len() {
-                if let Some(c) = ww.contact([q[3 * k], q[3 * k + 1]], r[k]) {
-                    e += self.config.wall_law.elastic_energy_j(c.overlap_m, r[k]);
-                }
-            }
-        }
-        e
+        self.engine
+            .elastic_energy(&self.config, &self.particles, frame, &self.q)
     }
 
     /// The full state (particles, positions, velocities, accelerations, clock, committed

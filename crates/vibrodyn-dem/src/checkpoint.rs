@@ -2,12 +2,14 @@
 //! bit-exactly (Rust's shortest round-trip `{:e}` formatting and correctly rounded parsing).
 //!
 //! ```text
-//! vibrodyn-dem checkpoint 1
+//! vibrodyn-dem checkpoint 2
 //! time_origin_s <t0>
 //! steps <count>
 //! time_step_s <dt>
 //! particles <n>
 //! <radius_m> <mass_kg> <inertia_kg_m2> <x_m> <y_m> <theta_rad> <vx_m_s> <vy_m_s> <omega_rad_s>   (n lines)
+//! polygons <0|n>
+//! <vertex count> <x0_m> <y0_m> <x1_m> <y1_m> ...      (n lines if n: body-frame vertices)
 //! accelerations <0|1>
 //! <ax> <ay> <alpha>                                   (n lines if 1)
 //! pair_history <m>
@@ -15,6 +17,8 @@
 //! wall_history <k>
 //! <particle> <wall> <h0> <h1>                         (k lines)
 //! ```
+//!
+//! Version 1 files (no `polygons` line, round particles) are read too.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -22,8 +26,11 @@ use std::path::Path;
 use crate::error::DemError;
 use crate::law::History;
 use crate::particles::Particles;
+use crate::polygon::Polygon;
 
-const MAGIC: &str = "vibrodyn-dem checkpoint 1";
+const MAGIC: &str = "vibrodyn-dem checkpoint 2";
+/// The format before polygons (no `polygons` line).
+const MAGIC_V1: &str = "vibrodyn-dem checkpoint 1";
 
 /// A saved bed state (see the module documentation for the file format).
 #[derive(Debug, Clone, PartialEq)]
@@ -74,6 +81,21 @@ impl Checkpoint {
                 self.v[3 * k + 2]
             );
         }
+        match &p.polygons {
+            Some(polys) => {
+                let _ = writeln!(s, "polygons {n}");
+                for poly in polys {
+                    let _ = write!(s, "{}", poly.vertices_m().len());
+                    for v in poly.vertices_m() {
+                        let _ = write!(s, " {:e} {:e}", v[0], v[1]);
+                    }
+                    let _ = writeln!(s);
+                }
+            }
+            None => {
+                let _ = writeln!(s, "polygons 0");
+            }
+        }
         match &self.a {
             Some(a) => {
                 let _ = writeln!(s, "accelerations 1");
@@ -122,9 +144,9 @@ impl Checkpoint {
             name,
             line: 0,
         };
-        let magic = r.next_line()?;
-        if magic.trim() != MAGIC {
-            return Err(r.err(format!("expected `{MAGIC}`")));
+        let magic = r.next_line()?.trim();
+        if magic != MAGIC && magic != MAGIC_V1 {
+            return Err(r.err(format!("expected `{MAGIC}` (or `{MAGIC_V1}`)")));
         }
         let time_origin_s = r.keyed("time_origin_s")?;
         let steps = r.keyed_count("steps")? as u64;
@@ -140,7 +162,39 @@ impl Checkpoint {
             q.extend_from_slice(&f[3..6]);
             v.extend_from_slice(&f[6..9]);
         }
-        let particles = Particles::from_parts(rad, mass, inertia)?;
+        let mut particles = Particles::from_parts(rad, mass, inertia)?;
+        if magic == MAGIC {
+            let k = r.keyed_count("polygons")?;
+            if k != 0 && k != n {
+                return Err(r.err(format!("`polygons` must be 0 or {n}, got {k}")));
+            }
+            if k == n {
+                let mut polys = Vec::with_capacity(n);
+                for _ in 0..n {
+                    let line = r.next_line()?;
+                    let t: Vec<&str> = line.split_whitespace().collect();
+                    let nv: usize = t
+                        .first()
+                        .and_then(|x| x.parse().ok())
+                        .ok_or_else(|| r.err("expected a vertex count".into()))?;
+                    if t.len() != 1 + 2 * nv {
+                        return Err(r.err(format!(
+                            "{nv} vertices need {} numbers, got {}",
+                            2 * nv,
+                            t.len() - 1
+                        )));
+                    }
+                    let mut verts = Vec::with_capacity(nv);
+                    for c in t[1..].chunks_exact(2) {
+                        verts.push([r.float(c[0])?, r.float(c[1])?]);
+                    }
+                    polys.push(
+                        Polygon::from_body_vertices(verts).map_err(|e| r.err(e.to_string()))?,
+                    );
+                }
+                particles.polygons = Some(polys);
+            }
+        }
         let has_a = r.keyed_count("accelerations")?;
         let a = match has_a {
             0 => None,

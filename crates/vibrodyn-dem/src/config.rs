@@ -51,6 +51,19 @@ impl BedConfig {
     pub fn validate(&self, particles: &Particles) -> Result<(), DemError> {
         self.pair_law.validate()?;
         self.wall_law.validate()?;
+        let polygons = particles.are_polygons();
+        for (key, law) in [("pair_law", &self.pair_law), ("wall_law", &self.wall_law)] {
+            if law.is_area_law() != polygons {
+                return Err(DemError::config(
+                    key,
+                    if polygons {
+                        "polygonal particles need the area law (ContactModel::Area)"
+                    } else {
+                        "the area law acts between polygons only; round particles need another law"
+                    },
+                ));
+            }
+        }
         for w in &self.walls {
             w.validate()?;
         }

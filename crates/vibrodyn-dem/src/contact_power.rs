@@ -4,9 +4,11 @@
 use crate::config::BedConfig;
 use crate::forces::ForceEngine;
 use crate::frame::WallFrame;
-use crate::law::{ContactKinematics, ContactOutput};
+use crate::law::{AreaLaw, ContactKinematics, ContactModel, ContactOutput, Prepared};
 use crate::neighbor::min_image;
 use crate::particles::Particles;
+use crate::polygon::Polygon;
+use crate::polygon_contact;
 
 /// Power of all contacts \[W\] (positive: taken from the motion of the particles and walls).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -45,6 +47,21 @@ impl ForceEngine {
         dt_hist_s: f64,
     ) -> ContactPower {
         self.update_neighbors(q, particles);
+        if let (ContactModel::Area(pair), ContactModel::Area(wall), Some(polys)) =
+            (&config.pair_law, &config.wall_law, &particles.polygons)
+        {
+            self.rotated.update(polys, q);
+            return self.polygon_power(
+                config,
+                particles,
+                polys,
+                [pair, wall],
+                frame,
+                q,
+                v,
+                dt_hist_s,
+            );
+        }
         let (r, m) = (&particles.radius_m, &particles.mass_kg);
         let period = config.periodic_x_m;
         let pair_law = config.pair_law.prepared();
@@ -109,6 +126,12 @@ impl ForceEngine {
         q: &[f64],
     ) -> f64 {
         self.update_neighbors(q, particles);
+        if let (ContactModel::Area(pair), ContactModel::Area(wall), Some(polys)) =
+            (&config.pair_law, &config.wall_law, &particles.polygons)
+        {
+            self.rotated.update(polys, q);
+            return self.polygon_elastic_energy(config, polys, [pair, wall], frame, q);
+        }
         let r = &particles.radius_m;
         let mut e = 0.0;
         for pair in &self.neighbors.pairs {
@@ -125,6 +148,129 @@ impl ForceEngine {
             for k in 0..particles.len() {
                 if let Some(c) = ww.contact([q[3 * k], q[3 * k + 1]], r[k]) {
                     e += config.wall_law.elastic_energy_j(c.overlap_m, r[k]);
+                }
+            }
+        }
+        e
+    }
+
+    /// [`ForceEngine::power`] of polygons: per contact, the power the contact forces take from
+    /// both partners, `−(F·v_i + τ_i ω_i + F_j·v_j + τ_j ω_j)`, split into friction
+    /// (`−F_t u_t`) and the rest (elastic and normal dashpot).
+    #[allow(clippy::too_many_arguments)]
+    fn polygon_power(
+        &self,
+        config: &BedConfig,
+        particles: &Particles,
+        polys: &[Polygon],
+        laws: [&AreaLaw; 2],
+        frame: &WallFrame,
+        q: &[f64],
+        v: &[f64],
+        dt_hist_s: f64,
+    ) -> ContactPower {
+        let mut p = ContactPower::default();
+        let mut add_contact = |total_w: f64, friction_w: f64| {
+            p.friction_w += friction_w;
+            p.normal_w += total_w - friction_w;
+        };
+        let zeta = [self.pair_law, self.wall_law].map(|l| match l {
+            Prepared::Area(_, z) => z,
+            _ => 0.0,
+        });
+        let m = &particles.mass_kg;
+        for (pair, committed) in self.neighbors.pairs.iter().zip(&self.pair_committed) {
+            let (i, j) = (pair[0] as usize, pair[1] as usize);
+            let mut h = *committed;
+            let m_eff = m[i] * m[j] / (m[i] + m[j]);
+            let Some(c) = polygon_contact::pair_contact(
+                laws[0],
+                zeta[0],
+                &self.rotated,
+                polys,
+                q,
+                v,
+                i,
+                j,
+                m_eff,
+                &mut h,
+                dt_hist_s,
+                config.periodic_x_m,
+            ) else {
+                continue;
+            };
+            let f = c;
+            let total = -(f.force_n[0] * (v[3 * i] - v[3 * j])
+                + f.force_n[1] * (v[3 * i + 1] - v[3 * j + 1])
+                + f.torque_i_n_m * v[3 * i + 2]
+                + f.torque_j_n_m * v[3 * j + 2]);
+            add_contact(total, -f.tangential_n * f.slip_m_s);
+        }
+        let stride = self.wall_stride;
+        for (w, wall) in config.walls.iter().enumerate() {
+            let ww = wall.to_world(frame);
+            for k in 0..particles.len() {
+                let mut h = self.wall_committed[k * stride + w];
+                let Some(c) = polygon_contact::wall_contact(
+                    laws[1],
+                    zeta[1],
+                    self.rotated.of(k),
+                    particles.radius_m[k],
+                    q,
+                    v,
+                    k,
+                    m[k],
+                    &ww,
+                    frame,
+                    &mut h,
+                    dt_hist_s,
+                ) else {
+                    continue;
+                };
+                let f = c;
+                let centre = [q[3 * k], q[3 * k + 1]];
+                let moment = polygon_contact::wall_moment_about_origin(
+                    centre,
+                    frame.origin_m,
+                    f.force_n,
+                    f.torque_i_n_m,
+                );
+                // The wall takes −F at its origin and the moment above.
+                let total = -(f.force_n[0] * (v[3 * k] - frame.velocity_m_s[0])
+                    + f.force_n[1] * (v[3 * k + 1] - frame.velocity_m_s[1])
+                    + f.torque_i_n_m * v[3 * k + 2]
+                    + moment * frame.angular_velocity_rad_s);
+                add_contact(total, -f.tangential_n * f.slip_m_s);
+            }
+        }
+        p
+    }
+
+    /// [`ForceEngine::elastic_energy`] of polygons: `½ k_a A²` per contact.
+    fn polygon_elastic_energy(
+        &self,
+        config: &BedConfig,
+        polys: &[Polygon],
+        laws: [&AreaLaw; 2],
+        frame: &WallFrame,
+        q: &[f64],
+    ) -> f64 {
+        let mut e = 0.0;
+        for pair in &self.neighbors.pairs {
+            let (i, j) = (pair[0] as usize, pair[1] as usize);
+            if let Some((o, _)) =
+                polygon_contact::pair_overlap(&self.rotated, polys, q, i, j, config.periodic_x_m)
+            {
+                e += laws[0].elastic_energy_j(o.area_m2);
+            }
+        }
+        for wall in &config.walls {
+            let ww = wall.to_world(frame);
+            for (k, poly) in polys.iter().enumerate() {
+                let c = [q[3 * k], q[3 * k + 1]];
+                let r = poly.circumradius_m();
+                if let Some(o) = polygon_contact::wall_overlap(self.rotated.of(k), r, c, &ww) {
+                    e += laws[1].elastic_energy_j(o.area_m2);
                 }
             }
         }

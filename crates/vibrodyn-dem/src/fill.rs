@@ -18,7 +18,7 @@ pub enum FillAmount {
 /// A lattice fill: rows of `floor((x_max − x_min)/spacing)` sites from `y_min_m` upward,
 /// spacing `2 r_max (1 + gap_fraction)`; each particle sits at its site moved by a uniform
 /// jitter of up to `jitter_fraction` of the free space (so particles never overlap), with a
-/// random velocity of up to `speed_m_s` per component.
+/// random velocity of up to `speed_m_s` per component; polygons at a random angle.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LatticeFill {
     /// Amount of material.
@@ -119,7 +119,14 @@ impl LatticeFill {
             let jy = self.jitter_fraction * free * (2.0 * rng.next_f64() - 1.0);
             let x = self.x_min_m + (col as f64 + 0.5) * spacing + jx;
             let y = self.y_min_m + (row as f64 + 0.5) * spacing + jy;
-            q.extend_from_slice(&[x, y, 0.0]);
+            // Polygons start at a random orientation (round particles keep θ = 0, and the same
+            // random sequence as before polygons existed).
+            let theta = if self.mass_model.is_polygon() {
+                std::f64::consts::TAU * rng.next_f64()
+            } else {
+                0.0
+            };
+            q.extend_from_slice(&[x, y, theta]);
             let vx = self.speed_m_s * (2.0 * rng.next_f64() - 1.0);
             let vy = self.speed_m_s * (2.0 * rng.next_f64() - 1.0);
             v.extend_from_slice(&[vx, vy, 0.0]);

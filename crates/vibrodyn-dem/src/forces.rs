@@ -14,6 +14,8 @@ use crate::history::remap;
 use crate::law::{ContactKinematics, History, Prepared};
 use crate::neighbor::{min_image, NeighborList};
 use crate::particles::Particles;
+use crate::polygon::Polygon;
+use crate::polygon_contact::{self, Rotated};
 use crate::walls::WorldWall;
 
 /// Pairs per parallel work item.
@@ -47,7 +49,15 @@ pub(crate) struct ForceEngine {
     wall_contrib: Vec<[f64; 3]>,
     pub(crate) wall_stride: usize,
     pending_valid: bool,
+    /// Polygons turned to the angles of the current evaluation.
+    pub(crate) rotated: Rotated,
+    /// The laws with their constants, prepared once (the laws of a bed do not change).
+    pub(crate) pair_law: Prepared,
+    pub(crate) wall_law: Prepared,
 }
+
+/// The polygons of a bed and their turned vertices (None: round particles).
+pub(crate) type Shapes<'a> = Option<(&'a [Polygon], &'a Rotated)>;
 
 impl ForceEngine {
     pub(crate) fn new(config: &BedConfig, n: usize) -> Self {
@@ -64,6 +74,9 @@ impl ForceEngine {
             wall_contrib: vec![[0.0; 3]; n],
             wall_stride,
             pending_valid: false,
+            rotated: Rotated::default(),
+            pair_law: config.pair_law.prepared(),
+            wall_law: config.wall_law.prepared(),
         }
     }
 
@@ -137,6 +150,9 @@ impl ForceEngine {
             return Err(DemError::config("wall_frame", "must be finite"));
         }
         self.update_neighbors(q, particles);
+        if let Some(polys) = &particles.polygons {
+            self.rotated.update(polys, q);
+        }
         self.world.clear();
         self.world
             .extend(config.walls.iter().map(|w| w.to_world(frame)));
@@ -175,7 +191,8 @@ impl ForceEngine {
             a_out[3 * k + 1] = m[k] * g[1] - drag * v[3 * k + 1];
             a_out[3 * k + 2] = 0.0;
         }
-        let pair_law = config.pair_law.prepared();
+        let pair_law = self.pair_law;
+        let shapes = particles.polygons.as_deref().map(|p| (p, &self.rotated));
         let period = config.periodic_x_m;
         let pairs = &self.neighbors.pairs;
         for (((pair, c), committed), pend) in pairs
@@ -185,7 +202,9 @@ impl ForceEngine {
             .zip(self.pair_pending.iter_mut())
         {
             let (i, j) = (pair[0] as usize, pair[1] as usize);
-            match pair_force(&pair_law, q, v, r, i, j, c, committed, dt_hist_s, period) {
+            match any_pair_force(
+                &pair_law, shapes, q, v, r, i, j, c, committed, dt_hist_s, period,
+            ) {
                 Some((pf, h)) => {
                     *pend = h;
                     a_out[3 * i] += pf.force_n[0];
@@ -198,15 +217,16 @@ impl ForceEngine {
                 None => *pend = [0.0; 2],
             }
         }
-        let wall_law = config.wall_law.prepared();
+        let wall_law = self.wall_law;
         let stride = self.wall_stride;
         let mut load = WallLoad::default();
         for k in 0..n {
             let acc = &mut a_out[3 * k..3 * k + 3];
             let mut f = [acc[0], acc[1]];
             let mut tor = acc[2];
-            let contrib = wall_contacts(
+            let contrib = any_wall_contacts(
                 &wall_law,
+                shapes,
                 &self.world,
                 frame,
                 q,
@@ -245,7 +265,8 @@ impl ForceEngine {
         let r = &particles.radius_m;
         let m = &particles.mass_kg;
         let period = config.periodic_x_m;
-        let pair_law = config.pair_law.prepared();
+        let pair_law = self.pair_law;
+        let shapes = particles.polygons.as_deref().map(|p| (p, &self.rotated));
         let pairs = &self.neighbors.pairs;
 
         // 1. Pair forces, one independent slot per pair.
@@ -261,7 +282,9 @@ impl ForceEngine {
             .with_min_len(PAIR_CHUNK)
             .for_each(|((out, pend), ((pair, c), committed))| {
                 let (i, j) = (pair[0] as usize, pair[1] as usize);
-                match pair_force(&pair_law, q, v, r, i, j, c, committed, dt_hist_s, period) {
+                match any_pair_force(
+                    &pair_law, shapes, q, v, r, i, j, c, committed, dt_hist_s, period,
+                ) {
                     Some((pf, h)) => {
                         *pend = h;
                         *out = pf;
@@ -275,7 +298,7 @@ impl ForceEngine {
 
         // 2. Per-particle gather (fixed order) and wall contacts.
         let world = &self.world;
-        let wall_law = config.wall_law.prepared();
+        let wall_law = self.wall_law;
         let stride = self.wall_stride;
         let g = config.gravity_m_s2;
         let drag = config.drag_kg_s;
@@ -311,8 +334,9 @@ impl ForceEngine {
                         tor += pf.torque_j_n_m;
                     }
                 }
-                *contrib = wall_contacts(
+                *contrib = any_wall_contacts(
                     &wall_law,
+                    shapes,
                     world,
                     frame,
                     q,
@@ -340,6 +364,40 @@ impl ForceEngine {
         }
         load
     }
+}
+
+/// The force of pair `(i, j)`: the area law for polygons, else [`pair_force`].
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn any_pair_force(
+    law: &Prepared,
+    shapes: Shapes<'_>,
+    q: &[f64],
+    v: &[f64],
+    r: &[f64],
+    i: usize,
+    j: usize,
+    c: &[f64; 3],
+    committed: &History,
+    dt_hist_s: f64,
+    period: Option<f64>,
+) -> Option<(PairForce, History)> {
+    if let (Prepared::Area(area, zeta), Some((polys, rot))) = (law, shapes) {
+        let mut h = *committed;
+        let pc = polygon_contact::pair_contact(
+            area, *zeta, rot, polys, q, v, i, j, c[2], &mut h, dt_hist_s, period,
+        )?;
+        return Some((
+            PairForce {
+                force_n: pc.force_n,
+                torque_i_n_m: pc.torque_i_n_m,
+                torque_j_n_m: pc.torque_j_n_m,
+                touching: true,
+            },
+            h,
+        ));
+    }
+    pair_force(law, q, v, r, i, j, c, committed, dt_hist_s, period)
 }
 
 /// The force of pair `(i, j)` with constants `c` (`[r_i + r_j, R*, m*]`) and its trial history,
@@ -388,6 +446,68 @@ fn pair_force(
         },
         h,
     ))
+}
+
+/// Wall contacts of particle `k`: the area law for polygons, else [`wall_contacts`].
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn any_wall_contacts(
+    law: &Prepared,
+    shapes: Shapes<'_>,
+    world: &[WorldWall],
+    frame: &WallFrame,
+    q: &[f64],
+    v: &[f64],
+    rk: f64,
+    mk: f64,
+    k: usize,
+    committed: &[History],
+    pending: &mut [History],
+    dt_hist_s: f64,
+    f: &mut [f64; 2],
+    tor: &mut f64,
+) -> [f64; 3] {
+    let (Prepared::Area(area, zeta), Some((_, rot))) = (law, shapes) else {
+        return wall_contacts(
+            law, world, frame, q, v, rk, mk, k, committed, pending, dt_hist_s, f, tor,
+        );
+    };
+    let mut contrib = [0.0; 3];
+    let c = [q[3 * k], q[3 * k + 1]];
+    for (w, ww) in world.iter().enumerate() {
+        let mut h = committed[w];
+        let Some(pc) = polygon_contact::wall_contact(
+            area,
+            *zeta,
+            rot.of(k),
+            rk,
+            q,
+            v,
+            k,
+            mk,
+            ww,
+            frame,
+            &mut h,
+            dt_hist_s,
+        ) else {
+            pending[w] = [0.0; 2];
+            continue;
+        };
+        pending[w] = h;
+        let fo = pc;
+        f[0] += fo.force_n[0];
+        f[1] += fo.force_n[1];
+        *tor += fo.torque_i_n_m;
+        contrib[0] -= fo.force_n[0];
+        contrib[1] -= fo.force_n[1];
+        contrib[2] += polygon_contact::wall_moment_about_origin(
+            c,
+            frame.origin_m,
+            fo.force_n,
+            fo.torque_i_n_m,
+        );
+    }
+    contrib
 }
 
 /// Wall contacts of particle `k` (radius `rk`, mass `mk`): adds their forces and torques to `f`,

@@ -1,5 +1,5 @@
-//! A native 2D discrete-element (DEM) particle bed for vibrodyn: discs or spheres confined to
-//! the plane, on walls attached to a moving frame (the trough body), with deterministic
+//! A native 2D discrete-element (DEM) particle bed for vibrodyn: discs, spheres confined to
+//! the plane or convex polygons, on walls attached to a moving frame (the trough body), with deterministic
 //! parallel force evaluation. See `docs/dem.md`.
 //!
 //! * [`DemBed`]: the bed. Its own velocity-Verlet integrator ([`DemBed::step`]) reproduces
@@ -8,6 +8,8 @@
 //!   returns the [`WallLoad`] on the walls.
 //! * [`law`]: contact models, the exact LAMMPS granular law of the peer workload
 //!   ([`LammpsGranular`]) and the laws of `vibrodyn-contact`.
+//! * [`Polygon`], [`AreaLaw`]: convex polygonal particles (parry2d shapes) and their
+//!   area-potential contact.
 //! * [`Wall`], [`WallFrame`]: floors and segments in the moving frame.
 //! * [`ParticleBedFeed`]: the bed as a `vibrodyn_feed::FeedModel` on a trough body
 //!   ([`Trough`], [`ParticleBedSpec`]), filled and settled once, saved and reloaded.
@@ -32,10 +34,14 @@ mod history;
 pub mod lammps_data;
 pub mod law;
 pub mod neighbor;
+mod overlap;
 pub mod particles;
+pub mod polygon;
+mod polygon_contact;
 pub mod radii;
 pub mod rng;
 pub mod settle;
+pub mod shaken_trough;
 pub mod snapshot;
 pub mod stats;
 pub mod trough;
@@ -52,10 +58,12 @@ pub use error::DemError;
 pub use fill::{FillAmount, Filled, LatticeFill};
 pub use frame::{WallFrame, WallLoad};
 pub use lammps_data::LammpsData;
-pub use law::{ContactModel, LammpsGranular};
+pub use law::{AreaLaw, ContactModel, LammpsGranular};
 pub use particles::{MassModel, Particles};
+pub use polygon::{Polygon, MAX_POLYGON_VERTICES};
 pub use radii::RadiusDistribution;
 pub use settle::{settle, SettleOptions, SettleReport};
+pub use shaken_trough::ShakenTrough;
 pub use snapshot::{write_snapshot, SnapshotView};
 pub use trough::{Trough, TroughEnds};
 pub use walls::Wall;

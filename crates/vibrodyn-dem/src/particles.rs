@@ -1,8 +1,10 @@
-//! Particle properties: radius, mass and moment of inertia, from a radius list and a mass model.
+//! Particle properties: radius, mass and moment of inertia, from a radius list and a mass model,
+//! and the shapes of polygonal particles.
 
 use crate::error::{positive, DemError};
+use crate::polygon::{check_sides, regular_area_m2, regular_polar_moment_per_area_m2, Polygon};
 
-/// How mass and moment of inertia follow from the radius.
+/// The particle shape, and how mass and moment of inertia follow from the radius.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum MassModel {
     /// Disc (cylinder of `thickness_m`): `m = ρ π r² t`, `I = ½ m r²`.
@@ -18,6 +20,17 @@ pub enum MassModel {
         /// Material density \[kg/m³\].
         density_kg_m3: f64,
     },
+    /// Regular convex polygon with `sides` vertices on the circle of the radius (a prism of
+    /// `thickness_m`): `m = ρ t (n/2) r² sin(2π/n)`, `I = m (r²/6)(1 + 2 cos²(π/n))`. Needs the
+    /// area law ([`crate::ContactModel::Area`]).
+    Polygon {
+        /// Number of vertices, 3 to [`crate::MAX_POLYGON_VERTICES`].
+        sides: usize,
+        /// Material density \[kg/m³\].
+        density_kg_m3: f64,
+        /// Prism thickness \[m\].
+        thickness_m: f64,
+    },
 }
 
 impl MassModel {
@@ -32,6 +45,11 @@ impl MassModel {
             Self::Sphere { density_kg_m3 } => {
                 4.0 * std::f64::consts::PI / 3.0 * r_m * r_m * r_m * density_kg_m3
             }
+            Self::Polygon {
+                sides,
+                density_kg_m3,
+                thickness_m,
+            } => density_kg_m3 * thickness_m * regular_area_m2(sides, r_m),
         }
     }
 
@@ -41,7 +59,13 @@ impl MassModel {
         match self {
             Self::Disc { .. } => 0.5 * m * r_m * r_m,
             Self::Sphere { .. } => 0.4 * m * r_m * r_m,
+            Self::Polygon { sides, .. } => m * regular_polar_moment_per_area_m2(*sides, r_m),
         }
+    }
+
+    /// True for polygonal particles.
+    pub fn is_polygon(&self) -> bool {
+        matches!(self, Self::Polygon { .. })
     }
 
     fn validate(&self) -> Result<(), DemError> {
@@ -56,19 +80,32 @@ impl MassModel {
             Self::Sphere { density_kg_m3 } => {
                 positive("mass_model.sphere.density_kg_m3", density_kg_m3)
             }
+            Self::Polygon {
+                sides,
+                density_kg_m3,
+                thickness_m,
+            } => {
+                check_sides(sides)?;
+                positive("mass_model.polygon.density_kg_m3", density_kg_m3)?;
+                positive("mass_model.polygon.thickness_m", thickness_m)
+            }
         }
     }
 }
 
-/// Radii, masses and moments of inertia of all particles (structure of arrays).
+/// Radii, masses and moments of inertia of all particles (structure of arrays), and their
+/// shapes if they are polygons.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Particles {
-    /// Radii \[m\].
+    /// Radii \[m\] (polygons: circumradius, the radius of the neighbour search).
     pub radius_m: Vec<f64>,
     /// Masses \[kg\].
     pub mass_kg: Vec<f64>,
     /// Moments of inertia about the plane normal \[kg·m²\].
     pub inertia_kg_m2: Vec<f64>,
+    /// Shapes of polygonal particles in their body frames (`None`: round particles). A particle's
+    /// orientation is its angle `θ` in the packed state.
+    pub polygons: Option<Vec<Polygon>>,
 }
 
 impl Particles {
@@ -77,7 +114,34 @@ impl Particles {
         model.validate()?;
         let mass_kg = radius_m.iter().map(|&r| model.mass_kg(r)).collect();
         let inertia_kg_m2 = radius_m.iter().map(|&r| model.inertia_kg_m2(r)).collect();
-        Self::from_parts(radius_m, mass_kg, inertia_kg_m2)
+        let mut p = Self::from_parts(radius_m, mass_kg, inertia_kg_m2)?;
+        if let MassModel::Polygon { sides, .. } = model {
+            let polys = p
+                .radius_m
+                .iter()
+                .map(|&r| Polygon::regular(sides, r))
+                .collect::<Result<Vec<_>, _>>()?;
+            p.polygons = Some(polys);
+        }
+        Ok(p)
+    }
+
+    /// Polygonal particles of any convex shapes, as prisms of `thickness_m` and
+    /// `density_kg_m3`; mass and moment of inertia from parry2d's mass properties.
+    pub fn from_polygons(
+        polygons: Vec<Polygon>,
+        density_kg_m3: f64,
+        thickness_m: f64,
+    ) -> Result<Self, DemError> {
+        positive("particles.density_kg_m3", density_kg_m3)?;
+        positive("particles.thickness_m", thickness_m)?;
+        let rho = density_kg_m3 * thickness_m;
+        let radius_m = polygons.iter().map(Polygon::circumradius_m).collect();
+        let mass_kg = polygons.iter().map(|p| rho * p.area_m2()).collect();
+        let inertia_kg_m2 = polygons.iter().map(|p| rho * p.polar_moment_m4()).collect();
+        let mut p = Self::from_parts(radius_m, mass_kg, inertia_kg_m2)?;
+        p.polygons = Some(polygons);
+        Ok(p)
     }
 
     /// Particles with explicit properties (all positive and finite, equal lengths).
@@ -112,6 +176,7 @@ impl Particles {
             radius_m,
             mass_kg,
             inertia_kg_m2,
+            polygons: None,
         })
     }
 
@@ -128,6 +193,11 @@ impl Particles {
     /// Largest radius \[m\].
     pub fn max_radius_m(&self) -> f64 {
         self.radius_m.iter().fold(0.0, |a, &b| a.max(b))
+    }
+
+    /// True if the particles are polygons.
+    pub fn are_polygons(&self) -> bool {
+        self.polygons.is_some()
     }
 
     /// Total mass \[kg\].

@@ -1,4 +1,5 @@
-//! PNG snapshots of a bed on its trough: particles as filled circles at true scale, the walls
+//! PNG snapshots of a bed on its trough: particles as filled circles or polygons at true scale,
+//! the walls
 //! as thick lines, a title line (plotters bitmap backend, embedded DejaVu font).
 
 use std::path::Path;
@@ -8,6 +9,8 @@ use plotters::prelude::*;
 
 use crate::error::DemError;
 use crate::frame::WallFrame;
+use crate::particles::Particles;
+use crate::polygon::MAX_POLYGON_VERTICES;
 use crate::walls::{Wall, WorldWall};
 
 static FONT: Once = Once::new();
@@ -36,7 +39,7 @@ pub struct SnapshotView {
     pub width_px: u32,
 }
 
-/// One picture: particle centres `q` (packed `x, y, θ`), radii, the walls placed by `frame`.
+/// One picture: particles at `q` (packed `x, y, θ`), the walls placed by `frame`.
 /// The x of every particle is wrapped into `[wrap.0, wrap.0 + wrap.1)` when `wrap` is given (a
 /// periodic bed). A line from the centre shows each particle's rotation `θ`.
 #[allow(clippy::too_many_arguments)]
@@ -45,13 +48,14 @@ pub fn write_snapshot(
     view: &SnapshotView,
     y_max_m: f64,
     q: &[f64],
-    radius_m: &[f64],
+    particles: &Particles,
     walls: &[Wall],
     frame: &WallFrame,
     wrap: Option<(f64, f64)>,
     title: &str,
 ) -> Result<(), DemError> {
     let bad = |rule: &str| DemError::config("snapshot", rule.to_string());
+    let radius_m = &particles.radius_m;
     if q.len() != 3 * radius_m.len() {
         return Err(DemError::Length {
             what: "q",
@@ -114,9 +118,20 @@ pub fn write_snapshot(
             x = x0 + (x - x0).rem_euclid(len);
         }
         let c = px(x, y);
-        let rp = ((r * scale).round() as i32).max(1);
-        root.draw(&Circle::new(c, rp, fill)).map_err(|e| err(&e))?;
-        root.draw(&Circle::new(c, rp, edge)).map_err(|e| err(&e))?;
+        if let Some(polys) = &particles.polygons {
+            let mut verts = [[0.0; 2]; MAX_POLYGON_VERTICES];
+            let nv = polys[k].place(x, y, th, &mut verts);
+            let mut outline: Vec<(i32, i32)> = verts[..nv].iter().map(|v| px(v[0], v[1])).collect();
+            root.draw(&Polygon::new(outline.clone(), fill))
+                .map_err(|e| err(&e))?;
+            outline.push(outline[0]);
+            root.draw(&PathElement::new(outline, edge))
+                .map_err(|e| err(&e))?;
+        } else {
+            let rp = ((r * scale).round() as i32).max(1);
+            root.draw(&Circle::new(c, rp, fill)).map_err(|e| err(&e))?;
+            root.draw(&Circle::new(c, rp, edge)).map_err(|e| err(&e))?;
+        }
         let tip = px(x + r * th.cos(), y + r * th.sin());
         root.draw(&PathElement::new(vec![c, tip], edge))
             .map_err(|e| err(&e))?;

@@ -69,11 +69,23 @@ fn reloaded_bed_continues_bit_for_bit() {
 }
 
 #[test]
+fn version_1_files_are_still_read() {
+    let good = bed().checkpoint().to_text();
+    let v1 = good
+        .replacen("checkpoint 2", "checkpoint 1", 1)
+        .replacen("polygons 0\n", "", 1);
+    let cp = Checkpoint::from_text(&v1, "v1").unwrap();
+    assert_eq!(cp.to_text(), good);
+}
+
+#[test]
 fn malformed_checkpoints_are_errors() {
     let good = bed().checkpoint().to_text();
     let cases = [
         String::new(),
-        good.replacen("checkpoint 1", "checkpoint 2", 1),
+        good.replacen("checkpoint 2", "checkpoint 3", 1),
+        good.replacen("polygons 0", "polygons 300", 1),
+        good.replacen("polygons 0", "polygons 7", 1),
         good.replacen("particles 300", "particles 301", 1),
         good.lines().take(20).collect::<Vec<_>>().join("\n"),
         good.replacen("time_step_s 1e-5", "time_step_s abc", 1),

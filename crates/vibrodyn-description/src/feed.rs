@@ -123,7 +123,8 @@ pub struct ParticleBedDescription {
     /// Shape, and so the mass and moment of inertia of a particle of a given radius.
     pub particle: ParticleShapeDescription,
     /// Contact laws of `vibrodyn-contact` for particle pairs (and the walls unless
-    /// `wall_contact` is given). Exactly one of `contact` and `lammps_granular`.
+    /// `wall_contact` is given). Exactly one of `contact`, `lammps_granular` and
+    /// `area_contact`.
     #[serde(default)]
     pub contact: Option<ContactParameters>,
     /// Contact laws for particle-wall contacts (default: `contact`); only with `contact`.
@@ -132,6 +133,10 @@ pub struct ParticleBedDescription {
     /// The LAMMPS `pair granular` law (Hertz, Mindlin, Tsuji damping) for pairs and walls.
     #[serde(default)]
     pub lammps_granular: Option<LammpsGranularDescription>,
+    /// The area-potential law of polygons for pairs and walls; needed by, and only allowed
+    /// with, `particle.shape = "polygon"`.
+    #[serde(default)]
+    pub area_contact: Option<AreaContactDescription>,
     /// Seed of the radii and of the fill's lattice jitter (default 1).
     #[serde(default = "default_seed")]
     pub seed: u64,
@@ -264,6 +269,39 @@ pub enum ParticleShapeDescription {
         /// Material density, kg/m^3 (> 0).
         density_kg_m3: f64,
     },
+    /// A regular convex polygon (prism of `thickness_m`) with `sides` vertices on the circle of
+    /// the radius, at a random angle: `m = rho t (n/2) r^2 sin(2 pi/n)`,
+    /// `I = m (r^2/6)(1 + 2 cos^2(pi/n))`. Particle beds only, with `area_contact`.
+    Polygon {
+        /// Number of vertices, 3 to 16.
+        sides: usize,
+        /// Material density, kg/m^3 (> 0).
+        density_kg_m3: f64,
+        /// Thickness, m (> 0).
+        thickness_m: f64,
+    },
+}
+
+/// The area-potential contact of convex polygons (Feng, Han & Owen 2012): elastic energy
+/// `k_a A^2 / 2` of the overlap area `A`, a dashpot along the normal set for `restitution`,
+/// and a Coulomb-limited tangential spring (docs/dem.md, "Convex polygons").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AreaContactDescription {
+    /// `k_a`, N/m^3 (> 0): a flat face of length `L` pressed in by `d` pushes back with
+    /// `k_a L^2 d`.
+    pub area_stiffness_n_m3: f64,
+    /// Restitution of a flat-face impact, in (0, 1].
+    pub restitution: f64,
+    /// Coulomb friction coefficient (>= 0).
+    pub friction_coefficient: f64,
+    /// Tangential over normal contact stiffness (>= 0, default 0.5).
+    #[serde(default = "default_tangential_stiffness_ratio")]
+    pub tangential_stiffness_ratio: f64,
+}
+
+fn default_tangential_stiffness_ratio() -> f64 {
+    0.5
 }
 
 /// LAMMPS `pair_style granular hertz kn e tangential mindlin kt xgt mu damping tsuji`.

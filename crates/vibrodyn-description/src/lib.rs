@@ -51,8 +51,9 @@ pub use damping::DampingDescription;
 pub use error::DescriptionError;
 pub use excitation::{ExcitationDescription, ExcitationKind};
 pub use feed::{
-    BedEndsDescription, ColumnsDescription, FeedDescription, LammpsGranularDescription, MassSplit,
-    ParticleBedDescription, ParticleShapeDescription, RadiiDescription, RapierBedDescription,
+    AreaContactDescription, BedEndsDescription, ColumnsDescription, FeedDescription,
+    LammpsGranularDescription, MassSplit, ParticleBedDescription, ParticleShapeDescription,
+    RadiiDescription, RapierBedDescription,
 };
 pub use joint::{CoordinateSource, JointDescription, JointKind};
 pub use machine::{ExcitationFrequencyDescription, MachineDescription, MachineHeader, GROUND};

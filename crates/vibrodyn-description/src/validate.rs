@@ -487,6 +487,20 @@ fn bed_geometry(
         ParticleShapeDescription::Sphere { density_kg_m3 } => {
             c.positive(key("particle.density_kg_m3"), density_kg_m3)?
         }
+        ParticleShapeDescription::Polygon {
+            sides,
+            density_kg_m3,
+            thickness_m,
+        } => {
+            if !(3..=16).contains(&sides) {
+                return Err(c.fail(
+                    key("particle.sides"),
+                    format!("must be in 3..=16 (got {sides})"),
+                ));
+            }
+            c.positive(key("particle.density_kg_m3"), density_kg_m3)?;
+            c.positive(key("particle.thickness_m"), thickness_m)?;
+        }
     }
     let r_max = radii.max_radius_m();
     let skin = skin_m.unwrap_or(0.2 * r_max);
@@ -525,6 +539,12 @@ fn bed_geometry(
 fn rapier_bed(c: &Checker, i: usize, bed: &RapierBedDescription) -> Result<(), DescriptionError> {
     let key = |k: &str| format!("feed[{i}].{k}");
     bed_geometry(c, i, bed, Some(0.0))?;
+    if matches!(bed.particle, ParticleShapeDescription::Polygon { .. }) {
+        return Err(c.fail(
+            key("particle.shape"),
+            "a rapier bed has balls only (`disc` or `sphere`); polygons need `model = \"particle_bed\"`",
+        ));
+    }
     c.positive(key("time_step_s"), bed.time_step_s)?;
     if !(0.0..=1.0).contains(&bed.restitution) {
         return Err(c.fail(
@@ -567,19 +587,26 @@ fn particle_bed(
             return Err(c.fail(key("checkpoint_path"), "must not be empty"));
         }
     }
-    match (&bed.contact, &bed.lammps_granular) {
-        (Some(_), Some(_)) | (None, None) => {
+    let polygons = matches!(bed.particle, ParticleShapeDescription::Polygon { .. });
+    match (&bed.contact, &bed.lammps_granular, &bed.area_contact) {
+        (Some(_), None, None) | (None, Some(_), None) if polygons => {
             return Err(c.fail(
-                key("contact"),
-                "give exactly one of `contact` (vibrodyn-contact laws) and `lammps_granular`",
+                key("area_contact"),
+                "polygon particles need `area_contact` (and neither `contact` nor `lammps_granular`)",
             ))
         }
-        (Some(law), None) => {
+        (None, None, Some(_)) if !polygons => {
+            return Err(c.fail(
+                key("area_contact"),
+                "only with `particle.shape = \"polygon\"`; round particles take `contact` or `lammps_granular`",
+            ))
+        }
+        (Some(law), None, None) => {
             if let Err(e) = law.validate() {
                 return Err(c.fail(key("contact"), e.to_string()));
             }
         }
-        (None, Some(l)) => {
+        (None, Some(l), None) => {
             if bed.wall_contact.is_some() {
                 return Err(c.fail(
                     key("wall_contact"),
@@ -602,6 +629,36 @@ fn particle_bed(
                 key("lammps_granular.friction_coefficient"),
                 l.friction_coefficient,
             )?;
+        }
+        (None, None, Some(a)) => {
+            if bed.wall_contact.is_some() {
+                return Err(c.fail(
+                    key("wall_contact"),
+                    "only with `contact`: `area_contact` serves pairs and walls",
+                ));
+            }
+            c.positive(key("area_contact.area_stiffness_n_m3"), a.area_stiffness_n_m3)?;
+            if !(a.restitution > 0.0 && a.restitution <= 1.0) {
+                return Err(c.fail(
+                    key("area_contact.restitution"),
+                    format!("must be in (0, 1] (got {})", a.restitution),
+                ));
+            }
+            c.non_negative(
+                key("area_contact.friction_coefficient"),
+                a.friction_coefficient,
+            )?;
+            c.non_negative(
+                key("area_contact.tangential_stiffness_ratio"),
+                a.tangential_stiffness_ratio,
+            )?;
+        }
+        _ => {
+            return Err(c.fail(
+                key("contact"),
+                "give exactly one of `contact` (vibrodyn-contact laws), `lammps_granular` and \
+                 `area_contact` (polygons)",
+            ))
         }
     }
     if let Some(law) = &bed.wall_contact {

@@ -33,6 +33,12 @@ impl RapierBedSpec {
     /// Checks every parameter (the error names the key and the rule).
     pub fn validate(&self) -> Result<(), RapierError> {
         self.trough.validate()?;
+        if self.fill.mass_model.is_polygon() {
+            return Err(RapierError::Config {
+                key: "fill.mass_model",
+                rule: "the rapier bed has balls only; polygons need the native DEM bed".into(),
+            });
+        }
         positive("time_step_s", self.time_step_s)?;
         if !(0.0..=1.0).contains(&self.restitution) {
             return Err(RapierError::Config {

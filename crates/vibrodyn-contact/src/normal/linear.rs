@@ -56,21 +56,7 @@ impl LinearSpringDashpot {
         rules::positive(Self::LAW, "stiffness_n_per_m", k)?;
         rules::restitution(Self::LAW, "restitution", e)?;
         rules::positive(Self::LAW, "effective_mass_kg", m_eff)?;
-        // e(ζ) decreases monotonically from 1 (ζ = 0) to 0 (ζ → ∞); bisect on ln ζ.
-        let zeta = if e >= 1.0 {
-            0.0
-        } else {
-            let (mut lo, mut hi) = (-30.0f64, 30.0f64);
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if restitution_no_attraction(mid.exp()) > e {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            (0.5 * (lo + hi)).exp()
-        };
+        let zeta = damping_ratio_no_attraction(e);
         Self::new(k, 2.0 * zeta * (k * m_eff).sqrt())
     }
 
@@ -133,6 +119,24 @@ pub fn restitution_no_attraction(zeta: f64) -> f64 {
         let w = (zeta * zeta - 1.0).sqrt();
         (-2.0 * zeta / w * (w / zeta).atanh()).exp()
     }
+}
+
+/// The damping ratio ζ at which [`restitution_no_attraction`] equals `e` (0 for `e ≥ 1`;
+/// bisection on ln ζ, since e(ζ) falls monotonically from 1 at ζ = 0 to 0 as ζ → ∞).
+pub fn damping_ratio_no_attraction(e: f64) -> f64 {
+    if e >= 1.0 {
+        return 0.0;
+    }
+    let (mut lo, mut hi) = (-30.0f64, 30.0f64);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if restitution_no_attraction(mid.exp()) > e {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    (0.5 * (lo + hi)).exp()
 }
 
 impl NormalContactLaw for LinearSpringDashpot {

@@ -17,7 +17,7 @@ mod linear;
 pub use config::NormalLaw;
 pub use hertz_stajerman::HertzStajerman;
 pub use hunt_crossley::{hunt_crossley_restitution, DampingRelation, HuntCrossley};
-pub use linear::{restitution_no_attraction, LinearSpringDashpot};
+pub use linear::{damping_ratio_no_attraction, restitution_no_attraction, LinearSpringDashpot};
 
 use crate::ConfigError;
 

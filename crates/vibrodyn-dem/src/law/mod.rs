@@ -1,9 +1,11 @@
 //! Contact models of the bed: the exact LAMMPS `pair granular` law of the peer workload, or any
 //! normal + tangential pair of laws from `vibrodyn-contact`, behind one evaluation call.
 
+pub(crate) mod area;
 mod generic;
 mod lammps;
 
+pub use area::AreaLaw;
 pub use lammps::LammpsGranular;
 
 use vibrodyn_contact::{ContactParameters, NormalContactLaw};
@@ -54,6 +56,10 @@ pub enum ContactModel {
     /// use absolute stiffnesses (no radius scaling) and a scalar tangential spring along the
     /// contact tangent.
     Law(ContactParameters),
+    /// The area-potential law of convex polygons ([`AreaLaw`]); polygon particles need it and
+    /// discs refuse it. Evaluated on overlap areas, not on the [`ContactKinematics`] of round
+    /// particles: [`ContactModel::evaluate`] returns no force for it.
+    Area(AreaLaw),
 }
 
 impl ContactModel {
@@ -62,7 +68,13 @@ impl ContactModel {
         match self {
             Self::Lammps(l) => l.validate(),
             Self::Law(p) => p.validate().map_err(DemError::from),
+            Self::Area(a) => a.validate(),
         }
+    }
+
+    /// True for the polygon law.
+    pub fn is_area_law(&self) -> bool {
+        matches!(self, Self::Area(_))
     }
 
     /// Evaluate the contact. With `dt_s > 0` the history is advanced over one step (rotated onto
@@ -78,6 +90,7 @@ impl ContactModel {
         match self {
             Self::Lammps(l) => l.evaluate(k, history, dt_s),
             Self::Law(p) => generic::evaluate(p, k, history, dt_s),
+            Self::Area(_) => ContactOutput::default(),
         }
     }
 
@@ -86,11 +99,13 @@ impl ContactModel {
         match *self {
             Self::Lammps(l) => Prepared::Lammps(l, l.alpha()),
             Self::Law(p) => Prepared::Law(p),
+            Self::Area(a) => Prepared::Area(a, a.damping_ratio()),
         }
     }
 
     /// Normal force \[N\] on the loading branch at `overlap_m` (no damping), for step-size
-    /// hints and static estimates.
+    /// hints and static estimates. For the polygon law: a flat face of length `2 r_eff_m` (no
+    /// face of a polygon of circumradius `r_eff_m` is longer), `k_a (2 r)² δ`.
     pub fn loading_force_n(&self, overlap_m: f64, r_eff_m: f64) -> f64 {
         if overlap_m <= 0.0 {
             return 0.0;
@@ -102,10 +117,12 @@ impl ContactModel {
                 f64::MIN_POSITIVE,
                 &mut vibrodyn_contact::NormalState::default(),
             ),
+            Self::Area(a) => a.area_stiffness_n_m3 * 4.0 * r_eff_m * r_eff_m * overlap_m,
         }
     }
 
-    /// Tangent stiffness \[N/m\] of the loading branch at `overlap_m`.
+    /// Tangent stiffness \[N/m\] of the loading branch at `overlap_m` (polygon law: the flat
+    /// face of [`ContactModel::loading_force_n`]).
     pub fn loading_stiffness_n_m(&self, overlap_m: f64, r_eff_m: f64) -> f64 {
         if overlap_m <= 0.0 {
             return 0.0;
@@ -113,6 +130,7 @@ impl ContactModel {
         match self {
             Self::Lammps(l) => 1.5 * l.kn_pa * (r_eff_m * overlap_m).sqrt(),
             Self::Law(p) => p.normal.tangent_stiffness(overlap_m),
+            Self::Area(a) => a.area_stiffness_n_m3 * 4.0 * r_eff_m * r_eff_m,
         }
     }
 
@@ -122,7 +140,8 @@ impl ContactModel {
         matches!(self, Self::Lammps(_))
     }
 
-    /// Elastic energy \[J\] stored at `overlap_m` on the loading branch (for energy checks).
+    /// Elastic energy \[J\] stored at `overlap_m` on the loading branch (for energy checks;
+    /// polygon law: the flat face of [`ContactModel::loading_force_n`]).
     pub fn elastic_energy_j(&self, overlap_m: f64, r_eff_m: f64) -> f64 {
         if overlap_m <= 0.0 {
             return 0.0;
@@ -130,6 +149,7 @@ impl ContactModel {
         match self {
             Self::Lammps(l) => 0.4 * l.kn_pa * r_eff_m.sqrt() * overlap_m.powf(2.5),
             Self::Law(p) => generic::elastic_energy_j(p, overlap_m),
+            Self::Area(a) => a.elastic_energy_j(2.0 * r_eff_m * overlap_m),
         }
     }
 }
@@ -139,6 +159,7 @@ impl ContactModel {
 pub(crate) enum Prepared {
     Lammps(LammpsGranular, f64),
     Law(ContactParameters),
+    Area(AreaLaw, f64),
 }
 
 impl Prepared {
@@ -153,6 +174,7 @@ impl Prepared {
         match self {
             Self::Lammps(l, alpha) => l.evaluate_with_alpha(k, history, dt_s, *alpha),
             Self::Law(p) => generic::evaluate(p, k, history, dt_s),
+            Self::Area(..) => ContactOutput::default(),
         }
     }
 }
