@@ -19,7 +19,7 @@ pub fn run(out: &Path) -> StudyResult<String> {
          A 0.3 m periodic trough carries 0.25 kg of particles of 4.5-5.5 mm radius (density \
          1600 kg/m^3) and is moved along a line at 30 degrees to it, K = 2 at 106 rad/s; the bed \
          is coupled to the trough through `FedMachine`. Eight frames over the second period, \
-         phase in the title; a tick shows each particle's rotation.\n"
+         phase in the title; a tick shows each particle's rotation; a GIF of the same frames.\n"
     );
     let cases = [
         ("spheres", "snapshots_spheres", 0usize),
@@ -28,19 +28,23 @@ pub fn run(out: &Path) -> StudyResult<String> {
     let mut total = 0;
     for (name, prefix, sides) in cases {
         let start = Instant::now();
-        let paths = ShakenTrough {
+        let pictures = ShakenTrough {
             polygon_sides: sides,
-            width_px: 900,
+            width_px: 700,
             ..ShakenTrough::default()
         }
         .run(out, prefix)?;
+        let paths = &pictures.frames;
         let _ = writeln!(
             md,
             "## {name}\n\n{} frames in {:.1} s (fill, settle and two periods).\n",
             paths.len(),
             start.elapsed().as_secs_f64()
         );
-        for p in &paths {
+        if let Some(f) = pictures.animation.file_name().and_then(|f| f.to_str()) {
+            let _ = writeln!(md, "Animation (1/8 speed): ![{name}, animated]({f})\n");
+        }
+        for p in paths {
             if let Some(f) = p.file_name().and_then(|f| f.to_str()) {
                 let _ = writeln!(md, "![{name}]({f})");
             }

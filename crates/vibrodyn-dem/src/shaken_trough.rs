@@ -11,7 +11,7 @@ use vibrodyn_integrate::{integrate, Scheme, State};
 use vibrodyn_mbs::{BodySpec, JointSpec, ModelBuilder, TimeFunction};
 
 use crate::{
-    write_snapshot, AreaLaw, ContactModel, LammpsGranular, MassModel, ParticleBedFeed,
+    write_snapshot, AreaLaw, SnapshotAnimation, SnapshotScene, ContactModel, LammpsGranular, MassModel, ParticleBedFeed,
     ParticleBedSpec, RadiusDistribution, SnapshotView, Trough, TroughEnds, WallFrame,
 };
 
@@ -63,9 +63,9 @@ impl Default for ShakenTrough {
 }
 
 impl ShakenTrough {
-    /// Fill, settle and shake the bed; writes `<prefix>_000.png`, ... to `out` (created) and
-    /// returns their paths. Errors name the bad parameter.
-    pub fn run(&self, out: &Path, prefix: &str) -> Result<Vec<PathBuf>, String> {
+    /// Fill, settle and shake the bed; writes `<prefix>_000.png`, ... and the animation
+    /// `<prefix>.gif` of the same frames to `out` (created). Errors name the bad parameter.
+    pub fn run(&self, out: &Path, prefix: &str) -> Result<ShakenTroughPictures, String> {
         let positive = |name: &str, x: f64| {
             if x.is_finite() && x > 0.0 {
                 Ok(())
@@ -186,6 +186,10 @@ impl ShakenTrough {
         let mut written = 0;
         let mut paths = Vec::new();
         let mut failure: Option<String> = None;
+        let animation_path = out.join(format!("{prefix}.gif"));
+        let frame_ms = (1000.0 * period / self.frames as f64 * 8.0).round().max(20.0) as u32;
+        let mut animation = SnapshotAnimation::create(&animation_path, &view, y_max, frame_ms)
+            .map_err(|e| e.to_string())?;
         eprintln!(
             "{n} particles, K = {}, A = {:.3} mm at {} deg, {} periods of {:.4} s ...",
             self.throw,
@@ -218,9 +222,19 @@ impl ShakenTrough {
                     self.throw, self.angle_deg
                 );
                 let wrap = Some((trough.x_min_m + frame.origin_m[0], self.length_m));
-                match write_snapshot(
+                let scene = SnapshotScene {
+                    q,
+                    particles: &particles,
+                    walls: &walls,
+                    frame: &frame,
+                    wrap,
+                    title: &title,
+                };
+                let written_both = write_snapshot(
                     &path, &view, y_max, q, &particles, &walls, &frame, wrap, &title,
-                ) {
+                )
+                .and_then(|()| animation.add_frame(&scene));
+                match written_both {
                     Ok(()) => {
                         written += 1;
                         paths.push(path);
@@ -240,6 +254,19 @@ impl ShakenTrough {
         if let Some(e) = &system.last_error {
             return Err(e.to_string());
         }
-        Ok(paths)
+        drop(animation);
+        Ok(ShakenTroughPictures {
+            frames: paths,
+            animation: animation_path,
+        })
     }
+}
+
+/// The files [`ShakenTrough::run`] wrote.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShakenTroughPictures {
+    /// The PNG frames, in time order.
+    pub frames: Vec<PathBuf>,
+    /// The GIF of the same frames (played at 1/8 speed).
+    pub animation: PathBuf,
 }

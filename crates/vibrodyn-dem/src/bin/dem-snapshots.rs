@@ -64,7 +64,12 @@ fn main() {
         polygon_sides: a.polygon_sides,
     };
     match run.run(&a.out, "bed") {
-        Ok(paths) => println!("{} snapshots written to {}", paths.len(), a.out.display()),
+        Ok(p) => println!(
+            "{} snapshots and {} written to {}",
+            p.frames.len(),
+            p.animation.display(),
+            a.out.display()
+        ),
         Err(e) => {
             eprintln!("dem-snapshots: {e}");
             std::process::exit(1);
