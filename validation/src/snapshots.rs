@@ -30,7 +30,7 @@ pub fn run(out: &Path) -> StudyResult<String> {
         let start = Instant::now();
         let pictures = ShakenTrough {
             polygon_sides: sides,
-            width_px: 700,
+            width_px: 600,
             ..ShakenTrough::default()
         }
         .run(out, prefix)?;

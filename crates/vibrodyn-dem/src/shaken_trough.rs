@@ -11,8 +11,9 @@ use vibrodyn_integrate::{integrate, Scheme, State};
 use vibrodyn_mbs::{BodySpec, JointSpec, ModelBuilder, TimeFunction};
 
 use crate::{
-    write_snapshot, AreaLaw, SnapshotAnimation, SnapshotScene, ContactModel, LammpsGranular, MassModel, ParticleBedFeed,
-    ParticleBedSpec, RadiusDistribution, SnapshotView, Trough, TroughEnds, WallFrame,
+    write_snapshot, AreaLaw, ContactModel, LammpsGranular, MassModel, ParticleBedFeed,
+    ParticleBedSpec, RadiusDistribution, SnapshotAnimation, SnapshotScene, SnapshotView, Trough,
+    TroughEnds, WallFrame,
 };
 
 const G: f64 = 9.81;
@@ -187,7 +188,9 @@ impl ShakenTrough {
         let mut paths = Vec::new();
         let mut failure: Option<String> = None;
         let animation_path = out.join(format!("{prefix}.gif"));
-        let frame_ms = (1000.0 * period / self.frames as f64 * 8.0).round().max(20.0) as u32;
+        let frame_ms = (1000.0 * period / self.frames as f64 * 8.0)
+            .round()
+            .max(20.0) as u32;
         let mut animation = SnapshotAnimation::create(&animation_path, &view, y_max, frame_ms)
             .map_err(|e| e.to_string())?;
         eprintln!(

@@ -130,8 +130,7 @@ fn draw<DB: DrawingBackend>(
         if let Some(polys) = &scene.particles.polygons {
             let mut verts = [[0.0; 2]; MAX_POLYGON_VERTICES];
             let nv = polys[k].place(x, y, th, &mut verts);
-            let mut outline: Vec<(i32, i32)> =
-                verts[..nv].iter().map(|v| px(v[0], v[1])).collect();
+            let mut outline: Vec<(i32, i32)> = verts[..nv].iter().map(|v| px(v[0], v[1])).collect();
             root.draw(&Polygon::new(outline.clone(), fill))
                 .map_err(err)?;
             outline.push(outline[0]);
