@@ -1,12 +1,15 @@
-//! The force evaluation. With several threads: pair forces in parallel into a pair-ordered
-//! buffer, then a parallel per-particle gather in fixed (pair-index) order plus wall contacts,
-//! then a sequential sum of the wall load. With one thread: one pass over the pairs that adds
-//! each force to both particles at once (Newton's third law), then the walls. Both add every
-//! particle's contributions in the same order (gravity and drag, its pairs in ascending pair
-//! order, its walls), so the results are the same bits for any thread count.
+//! The force evaluation, in contiguous particle blocks ([`crate::blocks`]): first the forces
+//! of the pairs that cross from one block into a later one (in parallel), then every block on
+//! its own (in parallel): each particle's force starts from gravity and drag, takes the cross
+//! forces it receives, then its block's pairs in ascending pair order (each computed once and
+//! added to both particles, Newton's third law), then its walls. Every particle adds its
+//! contributions in ascending pair order for any block count, so the results are the same bits
+//! for any number of threads. The wall load is summed in particle order at the end.
 
 use rayon::prelude::*;
 
+use crate::block_pass::{BlockPass, BlockSlices};
+use crate::blocks::{block_count, BlockLayout};
 use crate::config::BedConfig;
 use crate::error::DemError;
 use crate::frame::{WallFrame, WallLoad};
@@ -18,18 +21,15 @@ use crate::polygon::Polygon;
 use crate::polygon_contact::{self, Rotated};
 use crate::walls::WorldWall;
 
-/// Pairs per parallel work item.
-const PAIR_CHUNK: usize = 1024;
-/// Particles per parallel work item.
-const PARTICLE_CHUNK: usize = 256;
+/// Cross pairs per parallel work item.
+const CROSS_CHUNK: usize = 64;
 
 /// Force of one pair: on `i` (and minus it on `j`), torques on both.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct PairForce {
-    force_n: [f64; 2],
-    torque_i_n_m: f64,
-    torque_j_n_m: f64,
-    touching: bool,
+    pub(crate) force_n: [f64; 2],
+    pub(crate) torque_i_n_m: f64,
+    pub(crate) torque_j_n_m: f64,
 }
 
 /// Neighbour list, committed and pending (trial) histories, and scratch buffers.
@@ -38,15 +38,19 @@ pub(crate) struct ForceEngine {
     pub(crate) neighbors: NeighborList,
     pub(crate) pair_committed: Vec<History>,
     pair_pending: Vec<History>,
-    pair_out: Vec<PairForce>,
     /// Per pair: `[r_i + r_j, r_i r_j/(r_i + r_j), m_i m_j/(m_i + m_j)]` (set at each rebuild).
     pair_const: Vec<[f64; 3]>,
+    /// The blocks of the current neighbour list and thread count.
+    layout: BlockLayout,
+    /// Forces and trial histories of the cross pairs (None: not touching), by cross id.
+    cross_out: Vec<Option<(PairForce, History)>>,
+    /// Per block: the wall loads of its particles that touch a wall, in particle order.
+    block_walls: Vec<Vec<[f64; 3]>>,
     /// The walls in world coordinates of the current evaluation (reused buffer).
     world: Vec<WorldWall>,
     /// `n × wall_stride` wall histories (stride ≥ 1 even without walls).
     pub(crate) wall_committed: Vec<History>,
     wall_pending: Vec<History>,
-    wall_contrib: Vec<[f64; 3]>,
     pub(crate) wall_stride: usize,
     pending_valid: bool,
     /// Polygons turned to the angles of the current evaluation.
@@ -66,12 +70,13 @@ impl ForceEngine {
             neighbors: NeighborList::new(config.skin_m, config.periodic_x_m),
             pair_committed: Vec::new(),
             pair_pending: Vec::new(),
-            pair_out: Vec::new(),
             pair_const: Vec::new(),
+            layout: BlockLayout::default(),
+            cross_out: Vec::new(),
+            block_walls: Vec::new(),
             world: Vec::with_capacity(config.walls.len()),
             wall_committed: vec![[0.0; 2]; n * wall_stride],
             wall_pending: vec![[0.0; 2]; n * wall_stride],
-            wall_contrib: vec![[0.0; 3]; n],
             wall_stride,
             pending_valid: false,
             rotated: Rotated::default(),
@@ -80,19 +85,22 @@ impl ForceEngine {
         }
     }
 
-    /// Rebuild the neighbour list if needed, carrying the committed history over, and set the
-    /// per-pair constants.
+    /// Rebuild the neighbour list if needed (see [`Self::rebuild_neighbors`]).
     pub(crate) fn update_neighbors(&mut self, q: &[f64], particles: &Particles) {
-        if !self.neighbors.needs_rebuild(q) {
-            return;
+        if self.neighbors.needs_rebuild(q) {
+            self.rebuild_neighbors(q, particles);
         }
+    }
+
+    /// Rebuild the neighbour list, carrying the committed history over, and set the per-pair
+    /// constants.
+    fn rebuild_neighbors(&mut self, q: &[f64], particles: &Particles) {
         let (r, m) = (&particles.radius_m, &particles.mass_kg);
         let old_pairs = std::mem::take(&mut self.neighbors.pairs);
         self.neighbors.build(q, r);
         self.pair_committed = remap(&old_pairs, &self.pair_committed, &self.neighbors.pairs);
         let np = self.neighbors.pairs.len();
         self.pair_pending.resize(np, [0.0; 2]);
-        self.pair_out.resize(np, PairForce::default());
         self.pair_const.clear();
         self.pair_const.extend(self.neighbors.pairs.iter().map(|p| {
             let (i, j) = (p[0] as usize, p[1] as usize);
@@ -134,242 +142,118 @@ impl ForceEngine {
                 });
             }
         }
-        if let Some(k) = q.iter().position(|x| !x.is_finite()) {
-            return Err(DemError::NonFinite {
-                index: k / 3,
-                what: "position",
-            });
-        }
-        if let Some(k) = v.iter().position(|x| !x.is_finite()) {
-            return Err(DemError::NonFinite {
-                index: k / 3,
-                what: "velocity",
-            });
-        }
         if !frame.is_finite() {
             return Err(DemError::config("wall_frame", "must be finite"));
         }
-        self.update_neighbors(q, particles);
+        if self.neighbors.scan(q, v)? {
+            self.rebuild_neighbors(q, particles);
+        }
         if let Some(polys) = &particles.polygons {
             self.rotated.update(polys, q);
         }
         self.world.clear();
         self.world
             .extend(config.walls.iter().map(|w| w.to_world(frame)));
-        let load = if rayon::current_num_threads() == 1 {
-            self.evaluate_serial(config, particles, frame, q, v, a_out, dt_hist_s)
-        } else {
-            self.evaluate_parallel(config, particles, frame, q, v, a_out, dt_hist_s)
+        let blocks = block_count(n, rayon::current_num_threads());
+        self.layout.update(&self.neighbors, n, blocks);
+        let shapes = particles.polygons.as_deref().map(|p| (p, &self.rotated));
+        let pass = BlockPass {
+            config,
+            particles,
+            frame,
+            shapes,
+            world: &self.world,
+            pair_law: &self.pair_law,
+            wall_law: &self.wall_law,
+            q,
+            v,
+            dt_hist_s,
+            pairs: &self.neighbors.pairs,
+            pair_const: &self.pair_const,
+            pair_committed: &self.pair_committed,
+            wall_committed: &self.wall_committed,
+            wall_stride: self.wall_stride,
+            layout: &self.layout,
         };
-        self.pending_valid = true;
-        Ok(load)
-    }
 
-    /// One thread: each pair force added to both particles as it is computed.
-    #[allow(clippy::too_many_arguments)]
-    fn evaluate_serial(
-        &mut self,
-        config: &BedConfig,
-        particles: &Particles,
-        frame: &WallFrame,
-        q: &[f64],
-        v: &[f64],
-        a_out: &mut [f64],
-        dt_hist_s: f64,
-    ) -> WallLoad {
-        let n = particles.len();
-        let (r, m, inertia) = (
-            &particles.radius_m,
-            &particles.mass_kg,
-            &particles.inertia_kg_m2,
-        );
-        let g = config.gravity_m_per_s2;
-        let drag = config.drag_kg_s;
-        // a_out holds the force and torque sums until the final division.
-        for k in 0..n {
-            a_out[3 * k] = m[k] * g[0] - drag * v[3 * k];
-            a_out[3 * k + 1] = m[k] * g[1] - drag * v[3 * k + 1];
-            a_out[3 * k + 2] = 0.0;
-        }
-        let pair_law = self.pair_law;
-        let shapes = particles.polygons.as_deref().map(|p| (p, &self.rotated));
-        let period = config.periodic_x_m;
-        let pairs = &self.neighbors.pairs;
-        for (((pair, c), committed), pend) in pairs
-            .iter()
-            .zip(&self.pair_const)
-            .zip(&self.pair_committed)
-            .zip(self.pair_pending.iter_mut())
-        {
-            let (i, j) = (pair[0] as usize, pair[1] as usize);
-            match any_pair_force(
-                &pair_law, shapes, q, v, r, i, j, c, committed, dt_hist_s, period,
-            ) {
-                Some((pf, h)) => {
-                    *pend = h;
-                    a_out[3 * i] += pf.force_n[0];
-                    a_out[3 * i + 1] += pf.force_n[1];
-                    a_out[3 * i + 2] += pf.torque_i_n_m;
-                    a_out[3 * j] -= pf.force_n[0];
-                    a_out[3 * j + 1] -= pf.force_n[1];
-                    a_out[3 * j + 2] += pf.torque_j_n_m;
-                }
-                None => *pend = [0.0; 2],
-            }
-        }
-        let wall_law = self.wall_law;
-        let stride = self.wall_stride;
-        let mut load = WallLoad::default();
-        for k in 0..n {
-            let acc = &mut a_out[3 * k..3 * k + 3];
-            let mut f = [acc[0], acc[1]];
-            let mut tor = acc[2];
-            let contrib = any_wall_contacts(
-                &wall_law,
-                shapes,
-                &self.world,
-                frame,
-                q,
-                v,
-                r[k],
-                m[k],
-                k,
-                &self.wall_committed[k * stride..(k + 1) * stride],
-                &mut self.wall_pending[k * stride..(k + 1) * stride],
-                dt_hist_s,
-                &mut f,
-                &mut tor,
-            );
-            acc[0] = f[0] / m[k];
-            acc[1] = f[1] / m[k];
-            acc[2] = tor / inertia[k];
-            load.force_n[0] += contrib[0];
-            load.force_n[1] += contrib[1];
-            load.torque_n_m += contrib[2];
-        }
-        load
-    }
-
-    /// Several threads: pair forces into the pair buffer, then a per-particle gather.
-    #[allow(clippy::too_many_arguments)]
-    fn evaluate_parallel(
-        &mut self,
-        config: &BedConfig,
-        particles: &Particles,
-        frame: &WallFrame,
-        q: &[f64],
-        v: &[f64],
-        a_out: &mut [f64],
-        dt_hist_s: f64,
-    ) -> WallLoad {
-        let r = &particles.radius_m;
-        let m = &particles.mass_kg;
-        let period = config.periodic_x_m;
-        let pair_law = self.pair_law;
-        let shapes = particles.polygons.as_deref().map(|p| (p, &self.rotated));
-        let pairs = &self.neighbors.pairs;
-
-        // 1. Pair forces, one independent slot per pair.
-        self.pair_out
+        // 1. Cross pairs, one independent slot each.
+        self.cross_out.clear();
+        self.cross_out.resize(self.layout.cross.len(), None);
+        self.cross_out
             .par_iter_mut()
-            .zip(self.pair_pending.par_iter_mut())
-            .zip(
-                pairs
-                    .par_iter()
-                    .zip(self.pair_const.par_iter())
-                    .zip(self.pair_committed.par_iter()),
-            )
-            .with_min_len(PAIR_CHUNK)
-            .for_each(|((out, pend), ((pair, c), committed))| {
-                let (i, j) = (pair[0] as usize, pair[1] as usize);
-                match any_pair_force(
-                    &pair_law, shapes, q, v, r, i, j, c, committed, dt_hist_s, period,
-                ) {
-                    Some((pf, h)) => {
-                        *pend = h;
-                        *out = pf;
-                    }
-                    None => {
-                        *pend = [0.0; 2];
-                        *out = PairForce::default();
-                    }
-                }
-            });
+            .zip(self.layout.cross.par_iter())
+            .with_min_len(CROSS_CHUNK)
+            .for_each(|(out, &p)| *out = pass.pair(p as usize));
 
-        // 2. Per-particle gather (fixed order) and wall contacts.
-        let world = &self.world;
-        let wall_law = self.wall_law;
-        let stride = self.wall_stride;
-        let g = config.gravity_m_per_s2;
-        let drag = config.drag_kg_s;
-        let inertia = &particles.inertia_kg_m2;
-        let pair_out = &self.pair_out;
-        let offsets = &self.neighbors.offsets;
-        let incidence = &self.neighbors.incidence;
-        let wall_committed = &self.wall_committed;
-        a_out
-            .par_chunks_mut(3)
-            .zip(self.wall_pending.par_chunks_mut(stride))
-            .zip(self.wall_contrib.par_iter_mut())
-            .enumerate()
-            .with_min_len(PARTICLE_CHUNK)
-            .for_each(|(k, ((acc, wpend), contrib))| {
-                let mut f = [
-                    m[k] * g[0] - drag * v[3 * k],
-                    m[k] * g[1] - drag * v[3 * k + 1],
-                ];
-                let mut tor = 0.0;
-                for &e in &incidence[offsets[k] as usize..offsets[k + 1] as usize] {
-                    let pf = &pair_out[(e >> 1) as usize];
-                    if !pf.touching {
-                        continue;
-                    }
-                    if e & 1 == 0 {
-                        f[0] += pf.force_n[0];
-                        f[1] += pf.force_n[1];
-                        tor += pf.torque_i_n_m;
-                    } else {
-                        f[0] -= pf.force_n[0];
-                        f[1] -= pf.force_n[1];
-                        tor += pf.torque_j_n_m;
-                    }
-                }
-                *contrib = any_wall_contacts(
-                    &wall_law,
-                    shapes,
-                    world,
-                    frame,
-                    q,
-                    v,
-                    r[k],
-                    m[k],
-                    k,
-                    &wall_committed[k * stride..(k + 1) * stride],
-                    wpend,
-                    dt_hist_s,
-                    &mut f,
-                    &mut tor,
-                );
-                acc[0] = f[0] / m[k];
-                acc[1] = f[1] / m[k];
-                acc[2] = tor / inertia[k];
-            });
+        // 2. The blocks, each on its own slices.
+        self.block_walls.resize_with(blocks, Vec::new);
+        let slices = split_blocks(
+            &self.layout,
+            self.wall_stride,
+            a_out,
+            &mut self.pair_pending,
+            &mut self.wall_pending,
+            &mut self.block_walls,
+        );
+        let cross_out = &self.cross_out;
+        if blocks == 1 {
+            for (t, s) in slices.into_iter().enumerate() {
+                pass.run_block(t, s, cross_out);
+            }
+        } else {
+            slices
+                .into_par_iter()
+                .enumerate()
+                .with_max_len(1)
+                .for_each(|(t, s)| pass.run_block(t, s, cross_out));
+        }
 
         // 3. Wall load, summed in particle order.
         let mut load = WallLoad::default();
-        for c in &self.wall_contrib {
+        for c in self.block_walls.iter().flatten() {
             load.force_n[0] += c[0];
             load.force_n[1] += c[1];
             load.torque_n_m += c[2];
         }
-        load
+        self.pending_valid = true;
+        Ok(load)
     }
+}
+
+/// The mutable slices of each block: its accelerations, pair and wall histories, wall loads.
+fn split_blocks<'a>(
+    layout: &BlockLayout,
+    wall_stride: usize,
+    mut a_out: &'a mut [f64],
+    mut pair_pending: &'a mut [History],
+    mut wall_pending: &'a mut [History],
+    block_walls: &'a mut [Vec<[f64; 3]>],
+) -> Vec<BlockSlices<'a>> {
+    let mut out = Vec::with_capacity(layout.len());
+    for (t, walls) in block_walls.iter_mut().enumerate().take(layout.len()) {
+        let np = layout.particle_start[t + 1] - layout.particle_start[t];
+        let npair = layout.pair_start[t + 1] - layout.pair_start[t];
+        let (acc, rest) = std::mem::take(&mut a_out).split_at_mut(3 * np);
+        a_out = rest;
+        let (pend, rest) = std::mem::take(&mut pair_pending).split_at_mut(npair);
+        pair_pending = rest;
+        let (wpend, rest) = std::mem::take(&mut wall_pending).split_at_mut(wall_stride * np);
+        wall_pending = rest;
+        walls.clear();
+        out.push(BlockSlices {
+            acc,
+            pair_pending: pend,
+            wall_pending: wpend,
+            walls,
+        });
+    }
+    out
 }
 
 /// The force of pair `(i, j)`: the area law for polygons, else [`pair_force`].
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn any_pair_force(
+pub(crate) fn any_pair_force(
     law: &Prepared,
     shapes: Shapes<'_>,
     q: &[f64],
@@ -392,7 +276,6 @@ fn any_pair_force(
                 force_n: pc.force_n,
                 torque_i_n_m: pc.torque_i_n_m,
                 torque_j_n_m: pc.torque_j_n_m,
-                touching: true,
             },
             h,
         ));
@@ -404,7 +287,7 @@ fn any_pair_force(
 /// or None if the particles do not touch.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn pair_force(
+pub(crate) fn pair_force(
     law: &Prepared,
     q: &[f64],
     v: &[f64],
@@ -416,13 +299,16 @@ fn pair_force(
     dt_hist_s: f64,
     period: Option<f64>,
 ) -> Option<(PairForce, History)> {
-    let dx = min_image(q[3 * i] - q[3 * j], period);
-    let dy = q[3 * i + 1] - q[3 * j + 1];
+    let (qi, qj) = (triple(q, i), triple(q, j));
+    let dx = min_image(qi[0] - qj[0], period);
+    let dy = qi[1] - qj[1];
     let rsq = dx * dx + dy * dy;
     let radsum = c[0];
     if rsq >= radsum * radsum || rsq == 0.0 {
         return None;
     }
+    let (vi, vj) = (triple(v, i), triple(v, j));
+    let (ri, rj) = (r[i], r[j]);
     let dist = rsq.sqrt();
     let nrm = [dx / dist, dy / dist];
     let delta = radsum - dist;
@@ -431,8 +317,8 @@ fn pair_force(
         overlap_m: delta,
         r_eff_m: c[1],
         m_eff_kg: c[2],
-        relative_velocity_m_s: [v[3 * i] - v[3 * j], v[3 * i + 1] - v[3 * j + 1]],
-        spin_velocity_m_s: r[i] * v[3 * i + 2] + r[j] * v[3 * j + 2],
+        relative_velocity_m_s: [vi[0] - vj[0], vi[1] - vj[1]],
+        spin_velocity_m_s: ri * vi[2] + rj * vj[2],
     };
     let mut h = *committed;
     let o = law.evaluate(&kin, &mut h, dt_hist_s);
@@ -440,18 +326,26 @@ fn pair_force(
     Some((
         PairForce {
             force_n: o.force_n,
-            torque_i_n_m: -(r[i] - 0.5 * delta) * tor,
-            torque_j_n_m: -(r[j] - 0.5 * delta) * tor,
-            touching: true,
+            torque_i_n_m: -(ri - 0.5 * delta) * tor,
+            torque_j_n_m: -(rj - 0.5 * delta) * tor,
         },
         h,
     ))
 }
 
+/// The packed `(x, y, θ)` (or velocity) triple of particle `k`: one bounds check for three
+/// values.
+#[inline(always)]
+fn triple(s: &[f64], k: usize) -> &[f64; 3] {
+    s[3 * k..3 * k + 3]
+        .try_into()
+        .expect("a range of three is three values")
+}
+
 /// Wall contacts of particle `k`: the area law for polygons, else [`wall_contacts`].
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn any_wall_contacts(
+pub(crate) fn any_wall_contacts(
     law: &Prepared,
     shapes: Shapes<'_>,
     world: &[WorldWall],

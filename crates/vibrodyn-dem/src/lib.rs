@@ -26,6 +26,8 @@
 mod bed;
 mod bed_feed;
 mod bed_spec;
+mod block_pass;
+mod blocks;
 mod checkpoint;
 mod config;
 mod contact_power;

@@ -4,8 +4,12 @@
 
 use rayon::prelude::*;
 
+use crate::error::DemError;
+
 /// Particles per parallel work item of the list build.
 const BUILD_CHUNK: usize = 256;
+/// Particles per parallel work item of the state scan.
+const SCAN_CHUNK: usize = 4096;
 
 /// Minimum-image `dx` for an optional period along x: `dx − p round(dx/p)`, skipping the
 /// (library-call) rounding when `|dx| < p/2`, where it is the identity, bit for bit.
@@ -97,6 +101,60 @@ impl NeighborList {
             let dy = p[1] - b[1];
             dx * dx + dy * dy > lim2
         })
+    }
+
+    /// One pass over the state: the first particle whose position, then whose velocity, is not
+    /// finite (as an error), else whether the list must be rebuilt (as [`Self::needs_rebuild`]).
+    pub(crate) fn scan(&self, q: &[f64], v: &[f64]) -> Result<bool, DemError> {
+        let stale = !self.valid || self.skin_m == 0.0 || self.build_xy.len() * 3 != q.len();
+        let lim2 = 0.25 * self.skin_m * self.skin_m;
+        let period = self.period_m;
+        let build_xy = &self.build_xy;
+        let chunks = q.len().div_ceil(3 * SCAN_CHUNK);
+        // Per chunk: first bad position, first bad velocity, moved beyond half the skin.
+        let (bad_q, bad_v, moved) = (0..chunks)
+            .into_par_iter()
+            .with_min_len(1)
+            .map(|c| {
+                let (k0, k1) = (c * SCAN_CHUNK, ((c + 1) * SCAN_CHUNK).min(q.len() / 3));
+                let (qs, vs) = (&q[3 * k0..3 * k1], &v[3 * k0..3 * k1]);
+                // Branch-free first: any value with all exponent bits set (inf, NaN).
+                let bad = |s: &[f64]| s.iter().fold(false, |acc, x| acc | !x.is_finite());
+                let first_bad = |s: &[f64]| {
+                    s.iter()
+                        .position(|x| !x.is_finite())
+                        .map_or(usize::MAX, |i| k0 + i / 3)
+                };
+                let bq = if bad(qs) { first_bad(qs) } else { usize::MAX };
+                let bv = if bad(vs) { first_bad(vs) } else { usize::MAX };
+                let moved = !stale
+                    && qs
+                        .chunks_exact(3)
+                        .zip(&build_xy[k0..k1])
+                        .fold(false, |acc, (p, b)| {
+                            let dx = min_image(p[0] - b[0], period);
+                            let dy = p[1] - b[1];
+                            acc | (dx * dx + dy * dy > lim2)
+                        });
+                (bq, bv, moved)
+            })
+            .reduce(
+                || (usize::MAX, usize::MAX, false),
+                |a, b| (a.0.min(b.0), a.1.min(b.1), a.2 | b.2),
+            );
+        if bad_q != usize::MAX {
+            return Err(DemError::NonFinite {
+                index: bad_q,
+                what: "position",
+            });
+        }
+        if bad_v != usize::MAX {
+            return Err(DemError::NonFinite {
+                index: bad_v,
+                what: "velocity",
+            });
+        }
+        Ok(stale || moved)
     }
 
     /// Rebuild from positions `q` (packed, finite) and radii.

@@ -1,5 +1,5 @@
-//! Bitwise determinism: the same bits of every position after many steps for 1 and 2 rayon
-//! threads, and for a neighbour skin of 0 (rebuild every step) and 1 mm.
+//! Bitwise determinism: the same bits of every position after many steps for 1, 2 and 3 rayon
+//! threads (different block counts), and for a neighbour skin of 0 (rebuild every step) and 1 mm.
 
 use vibrodyn_dem::{
     settle, BedConfig, DemBed, FillAmount, LatticeFill, MassModel, RadiusDistribution,
@@ -65,9 +65,17 @@ fn run_bits(mut bed: DemBed, threads: usize) -> Vec<u64> {
 fn one_and_two_threads_give_identical_bits() {
     let bed = settled_bed(0.001);
     let one = run_bits(bed.clone(), 1);
-    let two = run_bits(bed.clone(), 2);
-    let differing = one.iter().zip(&two).filter(|(a, b)| a != b).count();
-    assert_eq!(differing, 0, "{differing} of {} values differ", one.len());
+    // 1 thread cuts the bed into 2 blocks, 2 and 3 threads into 7.
+    for threads in [2, 3] {
+        let other = run_bits(bed.clone(), threads);
+        let differing = one.iter().zip(&other).filter(|(a, b)| a != b).count();
+        assert_eq!(
+            differing,
+            0,
+            "{threads} threads: {differing} of {} values differ",
+            one.len()
+        );
+    }
     // The run did something: positions moved.
     let start: Vec<u64> = bed.positions().iter().map(|x| x.to_bits()).collect();
     assert!(start.iter().zip(&one).filter(|(a, b)| a != b).count() > 1000);
