@@ -74,9 +74,11 @@ impl BlockLayout {
         self.cross_start.push(0);
         for t in 0..blocks {
             let end = self.particle_start[t + 1];
-            for p in self.pair_start[t]..self.pair_start[t + 1] {
-                if pairs[p][1] as usize >= end {
-                    self.cross.push(p as u32);
+            let first = self.pair_start[t];
+            let range = &pairs[first..self.pair_start[t + 1]];
+            for (p, pair) in range.iter().enumerate() {
+                if pair[1] as usize >= end {
+                    self.cross.push((first + p) as u32);
                 }
             }
             self.cross_start.push(self.cross.len());
