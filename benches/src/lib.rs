@@ -13,12 +13,16 @@
 //! - [`energy`]: long-run energy behaviour on a Kepler orbit (the energy figure);
 //! - [`ratios`]: the ratio table of `vibrodyn-bench`;
 //! - [`timing`]: the repeat-and-take-the-median timer of `vibrodyn-bench`;
-//! - [`cli`]: the argument parser of `vibrodyn-bench`.
+//! - [`cli`]: the argument parser of `vibrodyn-bench`;
+//! - [`dem_bed`]: the LAMMPS vibrated-bed peer workload of `dem-bench` and the validation report;
+//! - [`dem_scaling`]: its scaling table (N, threads, LAMMPS).
 //!
 //! No test of this crate times anything: timing lives in the benches and the bench command only.
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod dem_bed;
+pub mod dem_scaling;
 pub mod energy;
 pub mod feeder;
 pub mod harmonic;

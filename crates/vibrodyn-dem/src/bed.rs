@@ -4,7 +4,7 @@
 use crate::checkpoint::Checkpoint;
 use crate::config::BedConfig;
 use crate::error::DemError;
-use crate::forces::ForceEngine;
+use crate::forces::{ForceEngine, Kick};
 use crate::frame::{WallFrame, WallLoad};
 use crate::history::remap;
 use crate::particles::Particles;
@@ -22,6 +22,8 @@ pub struct DemBed {
     q: Vec<f64>,
     v: Vec<f64>,
     a: Vec<f64>,
+    /// The velocities the closing half kick writes (swapped with `v` after each step).
+    v_spare: Vec<f64>,
     accel_valid: bool,
     time_origin_s: f64,
     steps: u64,
@@ -46,6 +48,7 @@ impl DemBed {
             q,
             v,
             a: vec![0.0; 3 * n],
+            v_spare: vec![0.0; 3 * n],
             accel_valid: false,
             time_origin_s: 0.0,
             steps: 0,
@@ -180,34 +183,48 @@ impl DemBed {
             self.engine.commit();
             self.accel_valid = true;
         }
-        verlet::kick_drift(
+        // Half kick, drift and the scan of the new state in one pass; forces and the closing
+        // half kick (into the spare velocity buffer) in another.
+        let scanned = verlet::kick_drift_scan(
             &mut self.q,
             &mut self.v,
             &self.a,
             dt,
             self.config.periodic_x_m,
+            &self.engine.neighbors,
         );
         self.steps += 1;
-        let t = self.time_s();
-        let load = self.engine.evaluate(
-            &self.config,
-            &self.particles,
-            &frame(t),
-            &self.q,
-            &self.v,
-            &mut self.a,
-            dt,
-        );
-        let load = match load {
-            Ok(l) => l,
+        let rebuild = match scanned {
+            Ok(r) => r,
             Err(e) => {
                 self.accel_valid = false;
                 return Err(e);
             }
         };
+        let t = self.time_s();
+        let wall = frame(t);
+        if !wall.is_finite() {
+            self.accel_valid = false;
+            return Err(DemError::config("wall_frame", "must be finite"));
+        }
+        self.v_spare.resize(self.v.len(), 0.0);
+        self.engine.evaluate_scanned(
+            &self.config,
+            &self.particles,
+            &wall,
+            &self.q,
+            &self.v,
+            &mut self.a,
+            dt,
+            rebuild,
+            Some(Kick {
+                half_dt_s: 0.5 * dt,
+                v_out: &mut self.v_spare,
+            }),
+        );
+        std::mem::swap(&mut self.v, &mut self.v_spare);
         self.engine.commit();
-        verlet::kick(&mut self.v, &self.a, dt);
-        Ok(load)
+        Ok(self.engine.last_load())
     }
 
     /// `steps` built-in steps; returns the wall load of the last one.

@@ -34,6 +34,8 @@ pub(crate) struct BlockPass<'a> {
 pub(crate) struct BlockSlices<'a> {
     /// Packed accelerations of the block's particles.
     pub(crate) acc: &'a mut [f64],
+    /// The closing half kick: `dt/2` and the block's rows of `v + dt/2 a`.
+    pub(crate) kick: Option<(f64, &'a mut [f64])>,
     /// Trial histories of the block's pairs.
     pub(crate) pair_pending: &'a mut [History],
     /// Trial wall histories of the block's particles.
@@ -119,6 +121,12 @@ impl BlockPass<'_> {
         // 3. Walls, then the accelerations.
         for k in b0..b1 {
             self.finish(k, b0, s.acc, s.wall_pending, s.walls);
+        }
+        if let Some((half, v_out)) = s.kick {
+            let rows = v_out.iter_mut().zip(&v[3 * b0..3 * b1]).zip(&*s.acc);
+            for ((out, vk), ak) in rows {
+                *out = vk + half * ak;
+            }
         }
     }
 

@@ -53,6 +53,8 @@ pub(crate) struct ForceEngine {
     wall_pending: Vec<History>,
     pub(crate) wall_stride: usize,
     pending_valid: bool,
+    /// The wall load of the last evaluation.
+    last_load: WallLoad,
     /// Polygons turned to the angles of the current evaluation.
     pub(crate) rotated: Rotated,
     /// The laws with their constants, prepared once (the laws of a bed do not change).
@@ -79,6 +81,7 @@ impl ForceEngine {
             wall_pending: vec![[0.0; 2]; n * wall_stride],
             wall_stride,
             pending_valid: false,
+            last_load: WallLoad::default(),
             rotated: Rotated::default(),
             pair_law: config.pair_law.prepared(),
             wall_law: config.wall_law.prepared(),
@@ -145,7 +148,31 @@ impl ForceEngine {
         if !frame.is_finite() {
             return Err(DemError::config("wall_frame", "must be finite"));
         }
-        if self.neighbors.scan(q, v)? {
+        let rebuild = self.neighbors.scan(q, v)?;
+        self.evaluate_scanned(
+            config, particles, frame, q, v, a_out, dt_hist_s, rebuild, None,
+        );
+        Ok(self.last_load)
+    }
+
+    /// [`Self::evaluate`] of a state already checked (lengths, finite values, frame) whose scan
+    /// said `rebuild`; with `kick`, also the closing half kick of velocity Verlet,
+    /// `v_out = v + dt/2 a`, fused into the same pass. The wall load is [`Self::last_load`].
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn evaluate_scanned(
+        &mut self,
+        config: &BedConfig,
+        particles: &Particles,
+        frame: &WallFrame,
+        q: &[f64],
+        v: &[f64],
+        a_out: &mut [f64],
+        dt_hist_s: f64,
+        rebuild: bool,
+        kick: Option<Kick<'_>>,
+    ) {
+        let n = particles.len();
+        if rebuild {
             self.rebuild_neighbors(q, particles);
         }
         if let Some(polys) = &particles.polygons {
@@ -191,6 +218,7 @@ impl ForceEngine {
             &self.layout,
             self.wall_stride,
             a_out,
+            kick,
             &mut self.pair_pending,
             &mut self.wall_pending,
             &mut self.block_walls,
@@ -216,8 +244,21 @@ impl ForceEngine {
             load.torque_n_m += c[2];
         }
         self.pending_valid = true;
-        Ok(load)
+        self.last_load = load;
     }
+
+    /// The wall load of the last evaluation.
+    pub(crate) fn last_load(&self) -> WallLoad {
+        self.last_load
+    }
+}
+
+/// The closing half kick of velocity Verlet, fused into a force evaluation.
+pub(crate) struct Kick<'a> {
+    /// `dt/2` \[s\].
+    pub(crate) half_dt_s: f64,
+    /// Receives `v + dt/2 a` (packed, `3 n` values).
+    pub(crate) v_out: &'a mut [f64],
 }
 
 /// The mutable slices of each block: its accelerations, pair and wall histories, wall loads.
@@ -225,11 +266,14 @@ fn split_blocks<'a>(
     layout: &BlockLayout,
     wall_stride: usize,
     mut a_out: &'a mut [f64],
+    kick: Option<Kick<'a>>,
     mut pair_pending: &'a mut [History],
     mut wall_pending: &'a mut [History],
     block_walls: &'a mut [Vec<[f64; 3]>],
 ) -> Vec<BlockSlices<'a>> {
     let mut out = Vec::with_capacity(layout.len());
+    let half_dt_s = kick.as_ref().map_or(0.0, |k| k.half_dt_s);
+    let mut v_out = kick.map(|k| k.v_out);
     for (t, walls) in block_walls.iter_mut().enumerate().take(layout.len()) {
         let np = layout.particle_start[t + 1] - layout.particle_start[t];
         let npair = layout.pair_start[t + 1] - layout.pair_start[t];
@@ -239,9 +283,15 @@ fn split_blocks<'a>(
         pair_pending = rest;
         let (wpend, rest) = std::mem::take(&mut wall_pending).split_at_mut(wall_stride * np);
         wall_pending = rest;
+        let kick = v_out.as_mut().map(|v| {
+            let (mine, rest) = std::mem::take(v).split_at_mut(3 * np);
+            *v = rest;
+            (half_dt_s, mine)
+        });
         walls.clear();
         out.push(BlockSlices {
             acc,
+            kick,
             pair_pending: pend,
             wall_pending: wpend,
             walls,

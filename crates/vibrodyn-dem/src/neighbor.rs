@@ -37,6 +37,57 @@ pub(crate) fn wrap(x: f64, p: f64) -> f64 {
     }
 }
 
+/// What a scan of the state found: the first particle with a non-finite position and
+/// velocity (`usize::MAX`: none), whether the list must be rebuilt, and the rows scanned.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Scan {
+    bad_q: usize,
+    bad_v: usize,
+    moved: bool,
+    rows: usize,
+}
+
+impl Default for Scan {
+    fn default() -> Self {
+        Self {
+            bad_q: usize::MAX,
+            bad_v: usize::MAX,
+            moved: false,
+            rows: 0,
+        }
+    }
+}
+
+impl Scan {
+    /// Both scans together.
+    pub(crate) fn merge(a: Self, b: Self) -> Self {
+        Self {
+            bad_q: a.bad_q.min(b.bad_q),
+            bad_v: a.bad_v.min(b.bad_v),
+            moved: a.moved | b.moved,
+            rows: a.rows + b.rows,
+        }
+    }
+
+    /// The first non-finite position, then velocity, as an error; else whether to rebuild a
+    /// list built for `list_rows` particles.
+    pub(crate) fn verdict(self, list_rows: usize) -> Result<bool, DemError> {
+        if self.bad_q != usize::MAX {
+            return Err(DemError::NonFinite {
+                index: self.bad_q,
+                what: "position",
+            });
+        }
+        if self.bad_v != usize::MAX {
+            return Err(DemError::NonFinite {
+                index: self.bad_v,
+                what: "velocity",
+            });
+        }
+        Ok(self.moved || self.rows != list_rows)
+    }
+}
+
 /// Verlet pair list: every pair closer than `r_i + r_j + skin` at build time. It is rebuilt when
 /// some particle has moved more than half the skin since (skin 0: every evaluation), so it
 /// always contains every touching pair.
@@ -68,6 +119,11 @@ impl NeighborList {
             valid: false,
             builds: 0,
         }
+    }
+
+    /// Number of particles of the last build.
+    pub(crate) fn rows(&self) -> usize {
+        self.build_xy.len()
     }
 
     /// Number of builds so far.
@@ -106,55 +162,47 @@ impl NeighborList {
     /// One pass over the state: the first particle whose position, then whose velocity, is not
     /// finite (as an error), else whether the list must be rebuilt (as [`Self::needs_rebuild`]).
     pub(crate) fn scan(&self, q: &[f64], v: &[f64]) -> Result<bool, DemError> {
-        let stale = !self.valid || self.skin_m == 0.0 || self.build_xy.len() * 3 != q.len();
-        let lim2 = 0.25 * self.skin_m * self.skin_m;
-        let period = self.period_m;
-        let build_xy = &self.build_xy;
         let chunks = q.len().div_ceil(3 * SCAN_CHUNK);
-        // Per chunk: first bad position, first bad velocity, moved beyond half the skin.
-        let (bad_q, bad_v, moved) = (0..chunks)
+        (0..chunks)
             .into_par_iter()
             .with_min_len(1)
             .map(|c| {
                 let (k0, k1) = (c * SCAN_CHUNK, ((c + 1) * SCAN_CHUNK).min(q.len() / 3));
-                let (qs, vs) = (&q[3 * k0..3 * k1], &v[3 * k0..3 * k1]);
-                // Branch-free first: any value with all exponent bits set (inf, NaN).
-                let bad = |s: &[f64]| s.iter().fold(false, |acc, x| acc | !x.is_finite());
-                let first_bad = |s: &[f64]| {
-                    s.iter()
-                        .position(|x| !x.is_finite())
-                        .map_or(usize::MAX, |i| k0 + i / 3)
-                };
-                let bq = if bad(qs) { first_bad(qs) } else { usize::MAX };
-                let bv = if bad(vs) { first_bad(vs) } else { usize::MAX };
-                let moved = !stale
-                    && qs
-                        .chunks_exact(3)
-                        .zip(&build_xy[k0..k1])
-                        .fold(false, |acc, (p, b)| {
-                            let dx = min_image(p[0] - b[0], period);
-                            let dy = p[1] - b[1];
-                            acc | (dx * dx + dy * dy > lim2)
-                        });
-                (bq, bv, moved)
+                self.scan_rows(k0, &q[3 * k0..3 * k1], &v[3 * k0..3 * k1])
             })
-            .reduce(
-                || (usize::MAX, usize::MAX, false),
-                |a, b| (a.0.min(b.0), a.1.min(b.1), a.2 | b.2),
-            );
-        if bad_q != usize::MAX {
-            return Err(DemError::NonFinite {
-                index: bad_q,
-                what: "position",
-            });
+            .reduce(Scan::default, Scan::merge)
+            .verdict(self.rows())
+    }
+
+    /// [`Self::scan`] of the particles from `k0` on, whose packed rows are `q`, `v` (the whole
+    /// state has as many particles as the last build, else the list is stale anyway).
+    #[inline]
+    pub(crate) fn scan_rows(&self, k0: usize, q: &[f64], v: &[f64]) -> Scan {
+        let n_rows = q.len() / 3;
+        // Branch-free first: any value with all exponent bits set (inf, NaN).
+        let bad = |s: &[f64]| s.iter().fold(false, |acc, x| acc | !x.is_finite());
+        let first_bad = |s: &[f64]| {
+            s.iter()
+                .position(|x| !x.is_finite())
+                .map_or(usize::MAX, |i| k0 + i / 3)
+        };
+        let stale = !self.valid || self.skin_m == 0.0 || self.build_xy.len() < k0 + n_rows;
+        let lim2 = 0.25 * self.skin_m * self.skin_m;
+        let period = self.period_m;
+        let moved = stale
+            || q.chunks_exact(3)
+                .zip(&self.build_xy[k0..k0 + n_rows])
+                .fold(false, |acc, (p, b)| {
+                    let dx = min_image(p[0] - b[0], period);
+                    let dy = p[1] - b[1];
+                    acc | (dx * dx + dy * dy > lim2)
+                });
+        Scan {
+            bad_q: if bad(q) { first_bad(q) } else { usize::MAX },
+            bad_v: if bad(v) { first_bad(v) } else { usize::MAX },
+            moved,
+            rows: n_rows,
         }
-        if bad_v != usize::MAX {
-            return Err(DemError::NonFinite {
-                index: bad_v,
-                what: "velocity",
-            });
-        }
-        Ok(stale || moved)
     }
 
     /// Rebuild from positions `q` (packed, finite) and radii.
