@@ -14,10 +14,12 @@
 
 mod beta;
 mod control;
+mod dem_scaling;
 mod feeder;
 mod fidelity;
 mod fig4;
 mod fig5;
+mod job_timing;
 mod progress;
 mod report;
 mod snapshots;
@@ -53,6 +55,8 @@ fn main() -> ExitCode {
     }
     let started = std::time::Instant::now();
     let mut verdicts: Vec<(String, verdict::Verdict)> = Vec::new();
+    // (study, seconds into the job at its start), for the job's timing page.
+    let mut marks: Vec<(String, f64)> = Vec::new();
     let wanted = |name: &str| studies.is_empty() || studies.iter().any(|s| s == name || s == "all");
     if let Some(bad) = studies.iter().find(|s| {
         ![
@@ -66,10 +70,11 @@ fn main() -> ExitCode {
             "fidelity",
             "control",
             "snapshots",
+            "dem_scaling",
         ]
         .contains(&s.as_str())
     }) {
-        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, feeder, feeder_quick, beta, work_precision, fidelity, control, snapshots, all)");
+        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, feeder, feeder_quick, beta, work_precision, fidelity, control, snapshots, dem_scaling, all)");
         return ExitCode::from(2);
     }
     if let Err(e) = std::fs::create_dir_all(&out) {
@@ -81,6 +86,7 @@ fn main() -> ExitCode {
             "[fig4] starting ({:.0} s into the job)",
             started.elapsed().as_secs_f64()
         );
+        marks.push(("fig4".to_string(), started.elapsed().as_secs_f64()));
         match fig4::run(&examples.join("fig4"), &out) {
             Ok(summary) => println!("{summary}"),
             Err(e) => {
@@ -94,6 +100,7 @@ fn main() -> ExitCode {
             "[fig5] starting ({:.0} s into the job)",
             started.elapsed().as_secs_f64()
         );
+        marks.push(("fig5".to_string(), started.elapsed().as_secs_f64()));
         match fig5::run(&examples.join("fig5"), &out) {
             Ok(summary) => println!("{summary}"),
             Err(e) => {
@@ -113,6 +120,7 @@ fn main() -> ExitCode {
                 "[{name}] starting ({:.0} s into the job)",
                 started.elapsed().as_secs_f64()
             );
+            marks.push((name.to_string(), started.elapsed().as_secs_f64()));
             match feeder::run(&examples, &out, full) {
                 Ok(outcome) => {
                     println!("{}", outcome.summary);
@@ -130,6 +138,7 @@ fn main() -> ExitCode {
             "[beta] starting ({:.0} s into the job)",
             started.elapsed().as_secs_f64()
         );
+        marks.push(("beta".to_string(), started.elapsed().as_secs_f64()));
         match beta::run(&examples, &out) {
             Ok(summary) => println!("{summary}"),
             Err(e) => {
@@ -143,6 +152,10 @@ fn main() -> ExitCode {
             "[work_precision] starting ({:.0} s into the job)",
             started.elapsed().as_secs_f64()
         );
+        marks.push((
+            "work_precision".to_string(),
+            started.elapsed().as_secs_f64(),
+        ));
         match work_precision::run(&out) {
             Ok(md) => {
                 if let Err(e) = std::fs::write(out.join("work_precision.md"), md) {
@@ -162,6 +175,7 @@ fn main() -> ExitCode {
             "[fidelity] starting ({:.0} s into the job)",
             started.elapsed().as_secs_f64()
         );
+        marks.push(("fidelity".to_string(), started.elapsed().as_secs_f64()));
         match fidelity::run(&examples, &out) {
             Ok(summary) => println!("{summary}"),
             Err(e) => {
@@ -175,6 +189,7 @@ fn main() -> ExitCode {
             "[control] starting ({:.0} s into the job)",
             started.elapsed().as_secs_f64()
         );
+        marks.push(("control".to_string(), started.elapsed().as_secs_f64()));
         match control::run(&examples, &out) {
             Ok(summary) => println!("{summary}"),
             Err(e) => {
@@ -188,6 +203,7 @@ fn main() -> ExitCode {
             "[snapshots] starting ({:.0} s into the job)",
             started.elapsed().as_secs_f64()
         );
+        marks.push(("snapshots".to_string(), started.elapsed().as_secs_f64()));
         match snapshots::run(&out) {
             Ok(summary) => println!("{summary}"),
             Err(e) => {
@@ -196,7 +212,34 @@ fn main() -> ExitCode {
             }
         }
     }
-    let pages: [(&str, &str, &[&str]); 7] = [
+    if wanted("dem_scaling") {
+        eprintln!(
+            "[dem_scaling] starting ({:.0} s into the job)",
+            started.elapsed().as_secs_f64()
+        );
+        marks.push(("dem_scaling".to_string(), started.elapsed().as_secs_f64()));
+        let t0 = std::time::Instant::now();
+        let mut tell = |what: &str| {
+            eprintln!(
+                "[dem_scaling] {what} ({:.0} s into the study)",
+                t0.elapsed().as_secs_f64()
+            )
+        };
+        match dem_scaling::run(&out, &mut tell) {
+            Ok(md) => {
+                if let Err(e) = std::fs::write(out.join("dem_scaling.md"), md) {
+                    eprintln!("error: cannot write dem_scaling.md: {e}");
+                    return ExitCode::FAILURE;
+                }
+                println!("dem_scaling: written");
+            }
+            Err(e) => {
+                eprintln!("error: dem_scaling study failed: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    let pages: [(&str, &str, &[&str]); 8] = [
         (
             "fig4",
             "fig4.md",
@@ -233,6 +276,7 @@ fn main() -> ExitCode {
             &["feeder_frahm.toml", "fig5/feeder_no_feed.toml"],
         ),
         ("snapshots", "snapshots.md", &[]),
+        ("dem_scaling", "dem_scaling.md", &[]),
     ];
     // The feeder study writes its own provenance (with the description as it ran).
     for (study, file, descriptions) in pages {
@@ -249,10 +293,13 @@ fn main() -> ExitCode {
             println!("  {:<15} {claim}", v.text());
         }
     }
-    println!(
-        "report written to {} in {:.0} s",
-        out.display(),
-        started.elapsed().as_secs_f64()
-    );
+    let total_s = started.elapsed().as_secs_f64();
+    if studies.is_empty() || studies.iter().any(|s| s == "all") {
+        if let Err(e) = job_timing::write(&out, &marks, total_s) {
+            eprintln!("error: cannot write job.md: {e}");
+            return ExitCode::FAILURE;
+        }
+    }
+    println!("report written to {} in {total_s:.0} s", out.display());
     ExitCode::SUCCESS
 }

@@ -1,6 +1,6 @@
 //! Neighbour search: a linked-cell grid (counting sort) builds a Verlet pair list with a skin,
-//! in a deterministic order (ascending `(i, j)`, `i < j`), plus the per-particle incidence
-//! lists the force gather walks.
+//! in a deterministic order (ascending `(i, j)`, `i < j`); and the scan of a state that decides
+//! when to rebuild it.
 
 use rayon::prelude::*;
 
@@ -97,10 +97,6 @@ pub struct NeighborList {
     period_m: Option<f64>,
     /// Pairs `(i, j)`, `i < j`, sorted ascending.
     pub(crate) pairs: Vec<[u32; 2]>,
-    /// `incidence[offsets[k]..offsets[k + 1]]` lists the pairs of particle `k` in ascending pair
-    /// order, as `2 p` (k is the first of pair p) or `2 p + 1` (k is the second).
-    pub(crate) offsets: Vec<u32>,
-    pub(crate) incidence: Vec<u32>,
     build_xy: Vec<[f64; 2]>,
     valid: bool,
     builds: u64,
@@ -113,8 +109,6 @@ impl NeighborList {
             skin_m,
             period_m,
             pairs: Vec::new(),
-            offsets: Vec::new(),
-            incidence: Vec::new(),
             build_xy: Vec::new(),
             valid: false,
             builds: 0,
@@ -321,26 +315,6 @@ impl NeighborList {
         self.pairs.clear();
         for c in chunks {
             self.pairs.extend_from_slice(&c);
-        }
-        // Incidence lists (CSR), in ascending pair order for every particle.
-        self.offsets.clear();
-        self.offsets.resize(n + 1, 0);
-        for p in &self.pairs {
-            self.offsets[p[0] as usize + 1] += 1;
-            self.offsets[p[1] as usize + 1] += 1;
-        }
-        for k in 0..n {
-            self.offsets[k + 1] += self.offsets[k];
-        }
-        let mut pos = self.offsets.clone();
-        self.incidence.clear();
-        self.incidence.resize(2 * self.pairs.len(), 0);
-        for (p, pair) in self.pairs.iter().enumerate() {
-            let (i, j) = (pair[0] as usize, pair[1] as usize);
-            self.incidence[pos[i] as usize] = 2 * p as u32;
-            pos[i] += 1;
-            self.incidence[pos[j] as usize] = 2 * p as u32 + 1;
-            pos[j] += 1;
         }
         self.build_xy.clear();
         self.build_xy
