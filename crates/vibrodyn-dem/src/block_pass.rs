@@ -6,7 +6,7 @@ use crate::blocks::BlockLayout;
 use crate::config::BedConfig;
 use crate::forces::{any_pair_force, any_wall_contacts, pair_force, PairForce, Shapes};
 use crate::frame::WallFrame;
-use crate::law::{History, Prepared};
+use crate::law::{GenericLaw, History, LammpsLaw, Prepared};
 use crate::particles::Particles;
 use crate::walls::WorldWall;
 
@@ -114,6 +114,18 @@ impl BlockPass<'_> {
             (Prepared::Area(..), Some(_)) => rows.add(&mut s, cross_out, |i, j, c, h| {
                 any_pair_force(&pair_law, self.shapes, q, v, r, i, j, c, h, dt, period)
             }),
+            (Prepared::Lammps(l, alpha), _) => {
+                let law = LammpsLaw(l, alpha);
+                rows.add(&mut s, cross_out, |i, j, c, h| {
+                    pair_force(&law, q, v, r, i, j, c, h, dt, period)
+                })
+            }
+            (Prepared::Law(p), _) => {
+                let law = GenericLaw(p);
+                rows.add(&mut s, cross_out, |i, j, c, h| {
+                    pair_force(&law, q, v, r, i, j, c, h, dt, period)
+                })
+            }
             _ => rows.add(&mut s, cross_out, |i, j, c, h| {
                 pair_force(&pair_law, q, v, r, i, j, c, h, dt, period)
             }),

@@ -14,7 +14,7 @@ use crate::config::BedConfig;
 use crate::error::DemError;
 use crate::frame::{WallFrame, WallLoad};
 use crate::history::remap;
-use crate::law::{ContactKinematics, History, Prepared};
+use crate::law::{ContactKinematics, History, LawEval, Prepared};
 use crate::neighbor::{min_image, NeighborList};
 use crate::particles::Particles;
 use crate::polygon::Polygon;
@@ -337,8 +337,8 @@ pub(crate) fn any_pair_force(
 /// or None if the particles do not touch.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-pub(crate) fn pair_force(
-    law: &Prepared,
+pub(crate) fn pair_force<L: LawEval>(
+    law: &L,
     q: &[f64],
     v: &[f64],
     r: &[f64],
@@ -371,7 +371,7 @@ pub(crate) fn pair_force(
         spin_velocity_m_s: ri * vi[2] + rj * vj[2],
     };
     let mut h = *committed;
-    let o = law.evaluate(&kin, &mut h, dt_hist_s);
+    let o = law.eval(&kin, &mut h, dt_hist_s);
     let tor = nrm[0] * o.tangential_n[1] - nrm[1] * o.tangential_n[0];
     Some((
         PairForce {

@@ -178,3 +178,39 @@ impl Prepared {
         }
     }
 }
+
+/// One contact law evaluated, chosen at compile time (the force loops are instantiated once per
+/// law, so the law is not matched per contact).
+pub(crate) trait LawEval {
+    /// Same as [`ContactModel::evaluate`].
+    fn eval(&self, k: &ContactKinematics, history: &mut History, dt_s: f64) -> ContactOutput;
+}
+
+impl LawEval for Prepared {
+    #[inline(always)]
+    fn eval(&self, k: &ContactKinematics, history: &mut History, dt_s: f64) -> ContactOutput {
+        self.evaluate(k, history, dt_s)
+    }
+}
+
+/// The LAMMPS law with its Tsuji coefficient.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct LammpsLaw(pub(crate) LammpsGranular, pub(crate) f64);
+
+impl LawEval for LammpsLaw {
+    #[inline(always)]
+    fn eval(&self, k: &ContactKinematics, history: &mut History, dt_s: f64) -> ContactOutput {
+        self.0.evaluate_with_alpha(k, history, dt_s, self.1)
+    }
+}
+
+/// A `vibrodyn-contact` law pair.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GenericLaw(pub(crate) ContactParameters);
+
+impl LawEval for GenericLaw {
+    #[inline(always)]
+    fn eval(&self, k: &ContactKinematics, history: &mut History, dt_s: f64) -> ContactOutput {
+        generic::evaluate(&self.0, k, history, dt_s)
+    }
+}
