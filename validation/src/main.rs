@@ -20,6 +20,7 @@ mod fidelity;
 mod fig4;
 mod fig5;
 mod job_timing;
+mod lammps_bed;
 mod progress;
 mod report;
 mod snapshots;
@@ -71,10 +72,11 @@ fn main() -> ExitCode {
             "control",
             "snapshots",
             "dem_scaling",
+            "lammps_bed",
         ]
         .contains(&s.as_str())
     }) {
-        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, feeder, feeder_quick, beta, work_precision, fidelity, control, snapshots, dem_scaling, all)");
+        eprintln!("error: unknown study `{bad}` (known: fig4, fig5, feeder, feeder_quick, beta, work_precision, fidelity, control, snapshots, dem_scaling, lammps_bed, all)");
         return ExitCode::from(2);
     }
     if let Err(e) = std::fs::create_dir_all(&out) {
@@ -239,7 +241,27 @@ fn main() -> ExitCode {
             }
         }
     }
-    let pages: [(&str, &str, &[&str]); 8] = [
+    if wanted("lammps_bed") {
+        eprintln!(
+            "[lammps_bed] starting ({:.0} s into the job)",
+            started.elapsed().as_secs_f64()
+        );
+        marks.push(("lammps_bed".to_string(), started.elapsed().as_secs_f64()));
+        match lammps_bed::run_study(&examples) {
+            Ok(md) => {
+                if let Err(e) = std::fs::write(out.join("lammps_bed.md"), md) {
+                    eprintln!("error: cannot write lammps_bed.md: {e}");
+                    return ExitCode::FAILURE;
+                }
+                println!("lammps_bed: written");
+            }
+            Err(e) => {
+                eprintln!("error: lammps_bed study failed: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    let pages: [(&str, &str, &[&str]); 9] = [
         (
             "fig4",
             "fig4.md",
@@ -277,6 +299,14 @@ fn main() -> ExitCode {
         ),
         ("snapshots", "snapshots.md", &[]),
         ("dem_scaling", "dem_scaling.md", &[]),
+        (
+            "lammps_bed",
+            "lammps_bed.md",
+            &[
+                "feeder_frahm_sphere_bed.toml",
+                "feeder_frahm_lammps_bed.toml",
+            ],
+        ),
     ];
     // The feeder study writes its own provenance (with the description as it ran).
     for (study, file, descriptions) in pages {

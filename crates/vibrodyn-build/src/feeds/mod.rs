@@ -20,6 +20,7 @@ macro_rules! builtin_feeds {
 builtin_feeds! {
     added_mass => AddedMass,
     columns => Columns,
+    lammps_bed => LammpsBedModel,
     particle_bed => ParticleBed,
     rapier_bed => RapierBed,
     sliding_block => SlidingBlock,

@@ -90,15 +90,22 @@ impl FeedBuilder for ParticleBed {
     }
 
     fn build(&self, c: &FeedContext<'_>) -> Result<BuiltFeed, BuildError> {
-        let r = &c.rules;
-        let (geometry, own) = split(r, &c.feed.parameters)?;
-        let p: Params = r.parse(&own)?;
-        r.positive("mass_kg", c.mass_kg)?;
-        geometry.check(r, p.skin_m.unwrap_or(0.2 * geometry.max_radius_m()))?;
-        let spec = spec(r, c, &geometry, &p)?;
-        let feed = settled(r, &c.feed.name, &spec, geometry.seed, p.checkpoint_path.as_deref())?;
+        let (feed, _) = settled_bed(c)?;
         Ok(BuiltFeed::Model(Box::new(feed)))
     }
+}
+
+/// The settled bed of a particle-bed table (checked, from the cache or settled) and its
+/// geometry: for this model and for models that take the same table (`lammps_bed`).
+pub(super) fn settled_bed(c: &FeedContext<'_>) -> Result<(ParticleBedFeed, BedGeometry), BuildError> {
+    let r = &c.rules;
+    let (geometry, own) = split(r, &c.feed.parameters)?;
+    let p: Params = r.parse(&own)?;
+    r.positive("mass_kg", c.mass_kg)?;
+    geometry.check(r, p.skin_m.unwrap_or(0.2 * geometry.max_radius_m()))?;
+    let spec = spec(r, c, &geometry, &p)?;
+    let feed = settled(r, &c.feed.name, &spec, geometry.seed, p.checkpoint_path.as_deref())?;
+    Ok((feed, geometry))
 }
 
 /// The pair and wall laws of the table, checked.
