@@ -1,5 +1,6 @@
 //! Integrates the loaded feeder for a short time (a workload for `valgrind --tool=callgrind` or
-//! `perf`): `cargo run --release -p vibrodyn-benches --example profile_feeder -- [seconds] [scheme]`.
+//! `perf`): `cargo run --release -p vibrodyn-benches --example profile_feeder -- [seconds]
+//! [scheme] [alone]`; `alone` runs the machine without its feed.
 
 use vibrodyn_build::CompiledMachine;
 use vibrodyn_description::MachineDescription;
@@ -17,7 +18,12 @@ fn main() -> Result<(), String> {
         .parse()
         .map_err(|e| format!("{e}"))?;
     let path = vibrodyn_benches::feeder::default_feeder_path();
-    let description = MachineDescription::from_path(&path).map_err(|e| e.to_string())?;
+    let mut description = MachineDescription::from_path(&path).map_err(|e| e.to_string())?;
+    match args.get(2).map(String::as_str) {
+        None => {}
+        Some("alone") => description.feeds.clear(),
+        Some(other) => return Err(format!("third argument: expected `alone`, got `{other}`")),
+    }
     let machine = CompiledMachine::compile(&description, &path.display().to_string())
         .map_err(|e| e.to_string())?;
     let (mut system, mut state) = machine.start_at(106.0).map_err(|e| e.to_string())?;

@@ -15,8 +15,10 @@ usage:
   vibrodyn-bench energy [--plot FILE.png] [--out FILE.csv]
       long-run energy error of symplectic Euler, velocity Verlet and RK4 on a Kepler orbit
   vibrodyn-bench feeder [--model FILE.toml] [--repeats N]
-      simulated seconds per wall second of the loaded feeder on one core, against the machine
-      without feed, and the wall time of one steady state
+      simulated seconds per wall second on one core of the machine alone and with its feed,
+      each against rk4 at 2.5e-5 s timed in the same process; the foundation-force error of
+      every scheme against a converged rk4 reference at 400 and 800 kg, K = 1.4 and 2.2; and
+      the wall time of one steady state
   vibrodyn-bench --help";
 
 /// A parsed command line.

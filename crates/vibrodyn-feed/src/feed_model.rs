@@ -158,7 +158,8 @@ pub trait FeedModel: std::fmt::Debug + Send {
 
     /// Called once after every accepted integration step, at the accepted time `t` (s), with the
     /// host's state and the feed's accepted coordinates, for feeds with history to commit it (or
-    /// to advance a world that steps in its own time). Default: nothing.
+    /// to advance a world that steps in its own time). A machine calls it only on feeds whose
+    /// [`FeedModel::keeps_history`] is true. Default: nothing.
     fn accept_step(&mut self, t: f64, host: &HostState, q: &[f64], v: &[f64]) {
         let _ = (t, host, q, v);
     }

@@ -80,21 +80,22 @@ impl Dynamics {
         }
     }
 
+    /// `M = sum_b m_b (J_x^T J_x + J_y^T J_y) + I_b J_th^T J_th`, visiting only the pairs of
+    /// coordinates in each body's support ([`Kinematics::support`]): the lower triangle, then
+    /// mirrored.
     fn assemble_mass(&mut self, model: &Model) {
         let n = model.dof();
         let m = self.mass.as_mut_slice(); // column-major, n x n
         m.iter_mut().for_each(|x| *x = 0.0);
-        for (b, k) in model.bodies.iter().zip(&self.kin.bodies) {
+        for (index, (b, k)) in model.bodies.iter().zip(&self.kin.bodies).enumerate() {
+            let support = self.kin.support(index);
             let (jx, jy, jth) = (&k.jx[..n], &k.jy[..n], &k.jth[..n]);
             let (mass, inertia) = (b.mass_kg, b.inertia_kg_m2);
-            for j in 0..n {
+            for (a, &j) in support.iter().enumerate() {
                 let (xj, yj, tj) = (mass * jx[j], mass * jy[j], inertia * jth[j]);
-                if xj == 0.0 && yj == 0.0 && tj == 0.0 {
-                    continue;
-                }
-                // Lower triangle of column j (rows i >= j); mirrored below.
+                // Lower triangle of column j (rows i >= j; the support is ascending).
                 let col = &mut m[j * n..(j + 1) * n];
-                for i in j..n {
+                for &i in &support[a..] {
                     col[i] += xj * jx[i] + yj * jy[i] + tj * jth[i];
                 }
             }

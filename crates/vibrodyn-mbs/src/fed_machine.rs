@@ -373,10 +373,15 @@ impl SecondOrderSystem for FedMachine<'_> {
         }
     }
 
+    /// Tells the feeds that keep a history ([`FeedModel::keeps_history`]) the accepted state;
+    /// without such a feed it costs nothing (no kinematics update).
     fn accept_step(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        if !self.keeps_history() {
+            return;
+        }
         let n = self.model.dof();
         self.dynamics.update(self.model, t, &q[..n], &v[..n]);
-        for a in &mut self.feeds {
+        for a in self.feeds.iter_mut().filter(|a| a.feed.keeps_history()) {
             let host = Self::host_state(&self.dynamics, a.host);
             let m = a.feed.dof();
             let r = a.offset..a.offset + m;

@@ -67,8 +67,9 @@ pub struct Kinematics {
     /// One entry per body, in model order.
     pub bodies: Vec<BodyKinematics>,
     ground: BodyKinematics,
-    ju: [Vec<f64>; 2],
-    jpsi: Vec<f64>,
+    /// Per body, the coordinates its Jacobians may depend on (its own joint's and its
+    /// ancestors'), ascending: the only entries of `jx`, `jy`, `jth` that can be non-zero.
+    support: Vec<Vec<usize>>,
 }
 
 /// `k x a` for the out-of-plane unit vector `k`.
@@ -87,12 +88,34 @@ impl Kinematics {
     /// A workspace for `model`.
     pub fn new(model: &Model) -> Self {
         let n = model.dof();
+        let mut support: Vec<Vec<usize>> = vec![Vec::new(); model.bodies.len()];
+        for &c in &model.order {
+            let joint = &model.joints[c];
+            let mut own: Vec<usize> = match joint.parent {
+                Frame::Ground => Vec::new(),
+                Frame::Body(p) => support[p].clone(),
+            };
+            let sources = joint.translations.iter().map(|(_, s)| s);
+            for src in sources.chain(joint.rotation.iter()) {
+                if let Source::Coordinate { index, .. } = *src {
+                    own.push(index);
+                }
+            }
+            own.sort_unstable();
+            own.dedup();
+            support[c] = own;
+        }
         Kinematics {
             bodies: vec![BodyKinematics::ground(n); model.bodies.len()],
             ground: BodyKinematics::ground(n),
-            ju: [vec![0.0; n], vec![0.0; n]],
-            jpsi: vec![0.0; n],
+            support,
         }
+    }
+
+    /// The coordinates body `body`'s Jacobians may depend on (its joint's and its ancestors'),
+    /// ascending; every other Jacobian entry of the body is zero.
+    pub fn support(&self, body: usize) -> &[usize] {
+        &self.support[body]
     }
 
     /// Kinematics of `frame` (the ground has all zeros).
@@ -104,15 +127,17 @@ impl Kinematics {
     }
 
     /// Recomputes everything at `(t, q, v)`.
+    ///
+    /// A child's Jacobians are its parent's carried across the joint
+    /// (`J_c = J_p + (k x (w1 - w2)) J_th,p`), plus the joint's own coordinates, added at their
+    /// entries only: `R(th_p) axis ratio` for a translation and `ratio (1, -k x w2)` for the
+    /// rotation.
     pub fn update(&mut self, model: &Model, t: f64, q: &[f64], v: &[f64]) {
         let n = model.dof();
         for &c in &model.order {
             let joint = &model.joints[c];
-            // Joint translation u (parent frame) and rotation psi, with rates, biases, Jacobians.
+            // Joint translation u (parent frame) and rotation psi, with rates and biases.
             let (mut u, mut du, mut ddu) = ([0.0; 2], [0.0; 2], [0.0; 2]);
-            self.ju[0].iter_mut().for_each(|x| *x = 0.0);
-            self.ju[1].iter_mut().for_each(|x| *x = 0.0);
-            self.jpsi.iter_mut().for_each(|x| *x = 0.0);
             for (axis, src) in &joint.translations {
                 let (s, ds, dds) = src.eval(t, q, v);
                 for k in 0..2 {
@@ -120,18 +145,9 @@ impl Kinematics {
                     du[k] += axis[k] * ds;
                     ddu[k] += axis[k] * dds;
                 }
-                if let Source::Coordinate { index, ratio } = *src {
-                    self.ju[0][index] += axis[0] * ratio;
-                    self.ju[1][index] += axis[1] * ratio;
-                }
             }
             let (psi, dpsi, ddpsi) = match &joint.rotation {
-                Some(src) => {
-                    if let Source::Coordinate { index, ratio } = *src {
-                        self.jpsi[index] += ratio;
-                    }
-                    src.eval(t, q, v)
-                }
+                Some(src) => src.eval(t, q, v),
                 None => (0.0, 0.0, 0.0),
             };
             let (parent, child) = match joint.parent {
@@ -174,18 +190,26 @@ impl Kinematics {
                     - al_c * pw2[k]
                     + w_c * w_c * w2[k];
             }
+            let arm = [pw1[0] - pw2[0], pw1[1] - pw2[1]];
             let (pjx, pjy, pjth) = (&parent.jx[..n], &parent.jy[..n], &parent.jth[..n]);
-            let (ju0, ju1, jpsi) = (&self.ju[0][..n], &self.ju[1][..n], &self.jpsi[..n]);
             let (cjx, cjy, cjth) = (&mut child.jx[..n], &mut child.jy[..n], &mut child.jth[..n]);
             for i in 0..n {
                 let jth_p = pjth[i];
-                let jth_c = jth_p + jpsi[i];
-                // R(th_p) Ju
-                let rju0 = cp * ju0[i] - sp * ju1[i];
-                let rju1 = sp * ju0[i] + cp * ju1[i];
-                cjth[i] = jth_c;
-                cjx[i] = pjx[i] + pw1[0] * jth_p + rju0 - pw2[0] * jth_c;
-                cjy[i] = pjy[i] + pw1[1] * jth_p + rju1 - pw2[1] * jth_c;
+                cjth[i] = jth_p;
+                cjx[i] = pjx[i] + arm[0] * jth_p;
+                cjy[i] = pjy[i] + arm[1] * jth_p;
+            }
+            for (axis, src) in &joint.translations {
+                if let Source::Coordinate { index, ratio } = *src {
+                    let r = rotate_sc(sp, cp, *axis);
+                    cjx[index] += r[0] * ratio;
+                    cjy[index] += r[1] * ratio;
+                }
+            }
+            if let Some(Source::Coordinate { index, ratio }) = joint.rotation {
+                cjth[index] += ratio;
+                cjx[index] -= pw2[0] * ratio;
+                cjy[index] -= pw2[1] * ratio;
             }
         }
     }

@@ -224,3 +224,45 @@ fn a_translation_joint_moves_in_its_parents_plane_without_turning() {
         }
     }
 }
+
+/// Every body's cached sine and cosine are those of its angle, also after many turns of the
+/// rotors, and no Jacobian entry outside a body's support is non-zero.
+#[test]
+fn cached_trigonometry_matches_the_angle_and_jacobians_stay_in_their_support() {
+    let model = tree();
+    let n = model.dof();
+    let mut dynamics = Dynamics::new(&model);
+    let mut rng = Lcg(11);
+    let phi = model.coordinate_index("rotor_a.phi").unwrap();
+    for round in 0..50 {
+        let mut q = rng.vec(n, 2.0);
+        q[phi] += 1e3 * round as f64;
+        let v = rng.vec(n, 3.0);
+        dynamics.update(&model, 0.0, &q, &v);
+        let kin = dynamics.kinematics();
+        for (b, k) in kin.bodies.iter().enumerate() {
+            let (s, c) = k.theta.sin_cos();
+            // theta itself is a rounded sum: at |theta| = 2e4 rad its last bit is 4e-12 rad.
+            let tolerance = 1e-13 + 8.0 * f64::EPSILON * k.theta.abs();
+            assert!(
+                (k.sin_theta - s).abs() < tolerance && (k.cos_theta - c).abs() < tolerance,
+                "body {b} at theta {}: cached ({}, {}) vs ({s}, {c})",
+                k.theta,
+                k.sin_theta,
+                k.cos_theta
+            );
+            let support = kin.support(b);
+            for i in (0..n).filter(|i| !support.contains(i)) {
+                assert_eq!(
+                    [k.jx[i], k.jy[i], k.jth[i]],
+                    [0.0; 3],
+                    "body {b} coordinate {i} outside its support {support:?}"
+                );
+            }
+        }
+    }
+    let base = model.body_index("base").unwrap();
+    let rotor_b = model.body_index("rotor_b").unwrap();
+    assert_eq!(dynamics.kinematics().support(base).len(), 3);
+    assert!(dynamics.kinematics().support(rotor_b).contains(&phi));
+}
