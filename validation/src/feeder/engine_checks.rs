@@ -12,6 +12,7 @@ use rayon::prelude::*;
 use std::fmt::Write as _;
 use vibrodyn_analysis::{run_point, Settings, SteadyStateOptions};
 use vibrodyn_description::MachineDescription;
+use vibrodyn_integrate::work_precision::log_log_slope;
 
 /// Supply speeds within this distance of a curve's smallest point are rerun at half the step.
 const HALF_STEP_SPAN_RAD_S: f64 = 2.0;
@@ -136,11 +137,27 @@ fn step_choice_sentence(changes: &[(f64, f64)]) -> String {
     } else {
         format!("The largest step of the table within 1 % is {largest_ok:e} s.")
     };
+    // The change on halving is e(h) - e(h/2) = e(h) (1 - 2^-p) for an error C h^p: the error at
+    // h itself is the change divided by (1 - 2^-p), with p the log-log slope of the changes.
+    let (steps, sizes): (Vec<f64>, Vec<f64>) = changes.iter().map(|&(h, c)| (h, c.abs())).unzip();
+    let order = log_log_slope(&steps, &sizes);
+    let extrapolated = match (sweep_step, order > 0.25) {
+        (Some(c), true) => format!(
+            " The changes fall with the step at an observed order of {order:.2} (their log-log \
+             slope), so the error of the sweep's step itself, extrapolated, is about {:.2} % \
+             (the change divided by 1 - 2^-p): halving checks understate the error of a \
+             low-order scheme.",
+            100.0 * c.abs() / (1.0 - 2f64.powf(-order))
+        ),
+        _ => " No order can be fitted to the changes, so the error of the sweep's step itself \
+               is not extrapolated."
+            .to_string(),
+    };
     match sweep_step {
         Some(c) => format!(
             "The sweep uses {SWEEP_SCHEME}; halving its step changes the force here by {:+.2} % \
-             ({} the 1 % aimed at). {within} The half-step curves near the minima (below) carry \
-             this error into the minima's uncertainty.",
+             ({} the 1 % aimed at).{extrapolated} {within} The half-step curves near the minima \
+             (below) carry the change on halving into the minima's uncertainty.",
             100.0 * c,
             if c.abs() <= 0.01 { "within" } else { "beyond" }
         ),
