@@ -225,10 +225,10 @@ fn a_translation_joint_moves_in_its_parents_plane_without_turning() {
     }
 }
 
-/// Every body's cached sine and cosine are those of its angle, also after many turns of the
-/// rotors, and no Jacobian entry outside a body's support is non-zero.
+/// Every body's stored sine and cosine are exactly those of its stored angle, also after many
+/// turns of the rotors, and no Jacobian entry outside a body's support is non-zero.
 #[test]
-fn cached_trigonometry_matches_the_angle_and_jacobians_stay_in_their_support() {
+fn stored_trigonometry_is_the_angles_and_jacobians_stay_in_their_support() {
     let model = tree();
     let n = model.dof();
     let mut dynamics = Dynamics::new(&model);
@@ -241,15 +241,11 @@ fn cached_trigonometry_matches_the_angle_and_jacobians_stay_in_their_support() {
         dynamics.update(&model, 0.0, &q, &v);
         let kin = dynamics.kinematics();
         for (b, k) in kin.bodies.iter().enumerate() {
-            let (s, c) = k.theta.sin_cos();
-            // theta itself is a rounded sum: at |theta| = 2e4 rad its last bit is 4e-12 rad.
-            let tolerance = 1e-13 + 8.0 * f64::EPSILON * k.theta.abs();
-            assert!(
-                (k.sin_theta - s).abs() < tolerance && (k.cos_theta - c).abs() < tolerance,
-                "body {b} at theta {}: cached ({}, {}) vs ({s}, {c})",
-                k.theta,
-                k.sin_theta,
-                k.cos_theta
+            assert_eq!(
+                (k.sin_theta, k.cos_theta),
+                k.theta.sin_cos(),
+                "body {b} at theta {}",
+                k.theta
             );
             let support = kin.support(b);
             for i in (0..n).filter(|i| !support.contains(i)) {
