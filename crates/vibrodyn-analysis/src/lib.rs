@@ -10,6 +10,7 @@ mod copy;
 mod driven;
 mod fourier;
 mod history;
+mod leading;
 mod limits;
 mod meter;
 mod point;

@@ -261,6 +261,12 @@ impl<'m> WindowMeter<'m> {
         self.commit(t, q, v);
     }
 
+    /// The measuring copy takes over `leader`'s feed history for the step ending at `t`
+    /// ([`MeasuringCopy::follow`]); call it before `leader` commits that step.
+    pub fn follow(&mut self, t: f64, leader: &FedMachine<'_>) {
+        self.copy.follow(t, leader);
+    }
+
     /// Commits `(t, q, v)` on the measuring copy (feeds with history only), with the step taken.
     pub fn commit(&mut self, t: f64, q: &[f64], v: &[f64]) {
         self.copy.commit(t, q, v);

@@ -16,10 +16,12 @@
 //! window-to-window change or scatter, the slow force and an estimate of the transient left
 //! (docs/steady-state.md).
 
+use crate::leading::Leading;
 use crate::limits::{check_step_budget, Budget, LimitError};
 use crate::meter::{impact_phase, Reference, WindowMeasure, WindowMeter};
 use crate::settling::{Settling, SlowModes};
 use crate::warnings::{result_warnings, step_warning, Warning};
+use std::cell::RefCell;
 use std::f64::consts::PI;
 use vibrodyn_build::{BuildError, CompiledMachine};
 use vibrodyn_integrate::{integrate, IntegrationError, Scheme, SecondOrderSystem, State};
@@ -449,13 +451,15 @@ pub fn steady_state_observed(
     } else {
         SlowModes::default()
     };
-    let mut meter = WindowMeter::new(
+    // In a cell: the run hands its feed history to the meter's copy at every accepted step
+    // ([`Leading`]), and the observer measures on that copy.
+    let meter = RefCell::new(WindowMeter::new(
         machine.system(),
         trough,
         rotor,
         Reference::Frequency,
         options.sample_every,
-    );
+    ));
     let g = {
         let g = machine.model().gravity();
         g[0].hypot(g[1]).max(f64::MIN_POSITIVE)
@@ -507,15 +511,19 @@ pub fn steady_state_observed(
             return Ok(with_warnings(machine, result, step_warning));
         }
         settling.set_period(2.0 * PI / omega_ref);
-        meter.start(t, span, omega_ref);
+        meter.borrow_mut().start(t, span, omega_ref);
+        let mut leading = Leading {
+            run: &mut settling,
+            meter: &meter,
+        };
         let outcome = integrate(
-            &mut settling,
+            &mut leading,
             &scheme,
             t,
             t + span,
             &mut state,
             &mut |ts: f64, q: &[f64], v: &[f64]| {
-                meter.observe(ts, q, v);
+                meter.borrow_mut().observe(ts, q, v);
                 observer(ts, q, v);
                 budget.tick(ts)
             },
@@ -529,7 +537,7 @@ pub fn steady_state_observed(
         if let Some(source) = settling.machine().last_error.clone() {
             return Err(SteadyStateError::Evaluation { t_s: t, source });
         }
-        let measure = meter.finish().expect("the window was started");
+        let measure = meter.borrow().finish().expect("the window was started");
         t += span;
         let result = window_result(&measure, omega_ref, w_ss, g, t - t_start, history.len() + 1);
         check_finite(&result, t)?;
@@ -571,7 +579,7 @@ pub fn steady_state_observed(
             let series = if options.record_periods > 0 {
                 Some(record(
                     settling.machine(),
-                    &mut meter,
+                    &mut meter.borrow_mut(),
                     &scheme,
                     &mut state,
                     t,

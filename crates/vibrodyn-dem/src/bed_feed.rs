@@ -280,6 +280,25 @@ impl FeedModel for ParticleBedFeed {
         true
     }
 
+    fn follow(&mut self, leader: &dyn FeedModel) -> bool {
+        let Some(leader) = leader
+            .as_any()
+            .and_then(|a| a.downcast_ref::<ParticleBedFeed>())
+        else {
+            return false;
+        };
+        if leader.particles.len() != self.particles.len() {
+            return false;
+        }
+        self.engine.follow(&leader.engine);
+        self.last_valid = false;
+        true
+    }
+
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        Some(self)
+    }
+
     fn begin_step(&mut self, _t: f64, h: f64) {
         if h.is_finite() && h > 0.0 {
             self.step_s = h;
@@ -376,6 +395,40 @@ impl FeedModel for ParticleBedFeed {
         FeedPower {
             contact_w: p.normal_w,
             friction_w: p.friction_w,
+        }
+    }
+
+    /// The wall contacts alone (the pairs do not load the trough), the same bits as the load of
+    /// [`FeedModel::evaluate`] at that state; nothing is kept for [`FeedModel::accept_step`].
+    fn load(
+        &mut self,
+        t: f64,
+        host: &HostState,
+        gravity_m_per_s2: [f64; 2],
+        q: &[f64],
+        v: &[f64],
+        scratch: &mut Vec<f64>,
+    ) -> HostLoad {
+        let n = 3 * self.particles.len();
+        if q.len() != n || v.len() != n || !q.iter().chain(v).all(|x| x.is_finite()) {
+            // Bad input: the evaluation reports it (NaN accelerations and a kept message).
+            scratch.resize(n, 0.0);
+            return self.evaluate(t, host, gravity_m_per_s2, q, v, scratch);
+        }
+        self.place(host);
+        self.config.gravity_m_per_s2 = gravity_m_per_s2;
+        let qi = Self::imaged(self.periodic, &mut self.imaged_q, host, q);
+        let load = self.engine.wall_load(
+            &self.config,
+            &self.particles,
+            &frame_of(host),
+            qi,
+            v,
+            self.step_s,
+        );
+        HostLoad {
+            force_n: load.force_n,
+            torque_n_m: load.torque_n_m,
         }
     }
 

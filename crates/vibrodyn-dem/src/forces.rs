@@ -113,6 +113,18 @@ impl ForceEngine {
         self.pending_valid = false;
     }
 
+    /// Take over `leader`'s committed histories (and its neighbour list, if it differs from
+    /// this one's): this engine then evaluates any state exactly as `leader` would.
+    pub(crate) fn follow(&mut self, leader: &ForceEngine) {
+        if self.neighbors.pairs == leader.neighbors.pairs {
+            self.pair_committed.clone_from(&leader.pair_committed);
+            self.wall_committed.clone_from(&leader.wall_committed);
+        } else {
+            self.clone_from(leader);
+        }
+        self.pending_valid = false;
+    }
+
     /// Promote the pending histories of the last evaluation.
     pub(crate) fn commit(&mut self) {
         if self.pending_valid {
@@ -245,6 +257,57 @@ impl ForceEngine {
         }
         self.pending_valid = true;
         self.last_load = load;
+    }
+
+    /// The load on the walls at `(q, v)` with the walls at `frame`, the tangential springs taken
+    /// as the trial values an evaluation with history step `dt_hist_s` would use: the wall
+    /// contacts alone, summed in particle order as [`Self::evaluate`] sums them (so the same
+    /// bits), without the pairs and without touching the pending histories. Inputs must be
+    /// valid (lengths `3 n`, finite).
+    pub(crate) fn wall_load(
+        &mut self,
+        config: &BedConfig,
+        particles: &Particles,
+        frame: &WallFrame,
+        q: &[f64],
+        v: &[f64],
+        dt_hist_s: f64,
+    ) -> WallLoad {
+        if let Some(polys) = &particles.polygons {
+            self.rotated.update(polys, q);
+        }
+        self.world.clear();
+        self.world
+            .extend(config.walls.iter().map(|w| w.to_world(frame)));
+        let shapes = particles.polygons.as_deref().map(|p| (p, &self.rotated));
+        let stride = self.wall_stride;
+        let mut trial = vec![[0.0; 2]; stride];
+        let mut load = WallLoad::default();
+        for k in 0..particles.len() {
+            let (mut f, mut tor) = ([0.0; 2], 0.0);
+            let c = any_wall_contacts(
+                &self.wall_law,
+                shapes,
+                &self.world,
+                frame,
+                q,
+                v,
+                particles.radius_m[k],
+                particles.mass_kg[k],
+                k,
+                &self.wall_committed[k * stride..(k + 1) * stride],
+                &mut trial,
+                dt_hist_s,
+                &mut f,
+                &mut tor,
+            );
+            if c != [0.0; 3] {
+                load.force_n[0] += c[0];
+                load.force_n[1] += c[1];
+                load.torque_n_m += c[2];
+            }
+        }
+        load
     }
 
     /// The wall load of the last evaluation.

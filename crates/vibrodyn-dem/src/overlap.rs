@@ -40,25 +40,47 @@ pub(crate) struct Overlap {
     pub(crate) centroid_m: [f64; 2],
 }
 
+/// Vertex capacity that covers two hexagons, or a hexagon and a wall: the common contacts get
+/// buffers of this size (zeroing the full [`CAP`] buffers cost about a tenth of a polygon
+/// bed's force evaluation).
+const SMALL_CAP: usize = 12;
+
 /// The overlap of the counter-clockwise polygon `p` with the intersection of `planes`, or None
 /// if it is empty. Coordinates should be taken relative to a point near the contact (the caller
 /// uses `P`'s centre) so that small overlaps keep their digits.
+#[inline]
 pub(crate) fn clip(
     p: &[[f64; 2]],
     c_p: [f64; 2],
     planes: &[HalfPlane],
     c_r: [f64; 2],
 ) -> Option<Overlap> {
+    // Each half-plane adds at most one vertex: `p.len() + planes.len()` bounds every clipped
+    // polygon. The same arithmetic either way; only the buffers' size differs.
+    if p.len() + planes.len() <= SMALL_CAP {
+        clip_in::<SMALL_CAP>(p, c_p, planes, c_r)
+    } else {
+        clip_in::<CAP>(p, c_p, planes, c_r)
+    }
+}
+
+/// [`clip`] with vertex buffers of `N` entries (`N >= p.len() + planes.len()`).
+fn clip_in<const N: usize>(
+    p: &[[f64; 2]],
+    c_p: [f64; 2],
+    planes: &[HalfPlane],
+    c_r: [f64; 2],
+) -> Option<Overlap> {
     // `own[k]`: the edge leaving vertex k lies on ∂P.
-    let mut pts_a = [[0.0; 2]; CAP];
-    let mut own_a = [true; CAP];
-    let mut pts_b = [[0.0; 2]; CAP];
-    let mut own_b = [true; CAP];
+    let mut pts_a = [[0.0; 2]; N];
+    let mut own_a = [true; N];
+    let mut pts_b = [[0.0; 2]; N];
+    let mut own_b = [true; N];
     let (mut src_pts, mut src_own) = (&mut pts_a, &mut own_a);
     let (mut dst_pts, mut dst_own) = (&mut pts_b, &mut own_b);
     let mut len = p.len();
     src_pts[..len].copy_from_slice(p);
-    let mut dist = [0.0; CAP];
+    let mut dist = [0.0; N];
     for plane in planes {
         let mut inside = 0;
         for k in 0..len {

@@ -141,6 +141,23 @@ pub trait FeedModel: std::fmt::Debug + Send {
     /// Power flows at `(t, q, v)` (for energy and power balances).
     fn power(&mut self, host: &HostState, q: &[f64], v: &[f64]) -> FeedPower;
 
+    /// The load on the host at `(t, q, v)`, as [`FeedModel::evaluate`] returns it, for measuring
+    /// (its accelerations are not wanted). Default: an evaluation into `scratch` (resized to
+    /// [`FeedModel::dof`]); a feed whose load needs only part of its evaluation (a particle bed:
+    /// its wall contacts) computes just that part.
+    fn load(
+        &mut self,
+        t: f64,
+        host: &HostState,
+        gravity_m_per_s2: [f64; 2],
+        q: &[f64],
+        v: &[f64],
+        scratch: &mut Vec<f64>,
+    ) -> HostLoad {
+        scratch.resize(self.dof(), 0.0);
+        self.evaluate(t, host, gravity_m_per_s2, q, v, scratch)
+    }
+
     /// True if the feed carries state from one accepted step to the next that its coordinates do
     /// not hold (tangential contact springs, a world stepped in its own time). A measuring copy
     /// of such a feed must be told every accepted step ([`FeedModel::accept_step`]) to follow
@@ -162,6 +179,23 @@ pub trait FeedModel: std::fmt::Debug + Send {
     /// [`FeedModel::keeps_history`] is true. Default: nothing.
     fn accept_step(&mut self, t: f64, host: &HostState, q: &[f64], v: &[f64]) {
         let _ = (t, host, q, v);
+    }
+
+    /// Takes over the history `leader` carries between steps (its committed state, before the
+    /// step being accepted is committed), without evaluating anything: for a measuring copy of
+    /// a run, which then measures the accepted state exactly as the run's own feed would. Returns
+    /// false if this model cannot (e.g. `leader` is another model); the copy then follows the
+    /// run with [`FeedModel::accept_step`] instead, at the cost of one evaluation per step.
+    /// Default: false.
+    fn follow(&mut self, leader: &dyn FeedModel) -> bool {
+        let _ = leader;
+        false
+    }
+
+    /// The feed as [`std::any::Any`], for [`FeedModel::follow`] to recognise a leader of its own
+    /// model. Default: None.
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        None
     }
 
     /// Kinetic plus gravitational energy of the feed, J (contact energy is not a state function

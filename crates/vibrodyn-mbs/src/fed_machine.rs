@@ -167,6 +167,22 @@ impl<'a> FedMachine<'a> {
         self.feeds.iter().any(|a| a.feed.keeps_history())
     }
 
+    /// Takes over the history of every feed of `leader` (a machine compiled from the same
+    /// description, e.g. the run this machine measures) that keeps one, without evaluating
+    /// ([`FeedModel::follow`]). Returns false if a feed could not; that feed keeps its own history.
+    pub fn follow(&mut self, leader: &FedMachine<'_>) -> bool {
+        if self.feeds.len() != leader.feeds.len() {
+            return false;
+        }
+        let mut all = true;
+        for (mine, theirs) in self.feeds.iter_mut().zip(&leader.feeds) {
+            if mine.feed.keeps_history() {
+                all &= mine.feed.follow(theirs.feed.as_ref());
+            }
+        }
+        all
+    }
+
     fn host_state(dynamics: &Dynamics, host: Frame) -> HostState {
         let k = dynamics.kinematics().frame(host);
         HostState {
@@ -217,11 +233,10 @@ impl<'a> FedMachine<'a> {
         for (a, sample) in self.feeds.iter_mut().zip(&mut self.samples) {
             let host = Self::host_state(&self.dynamics, a.host);
             let m = a.feed.dof();
-            self.scratch.resize(m, 0.0);
             let r = a.offset..a.offset + m;
-            let load =
-                a.feed
-                    .evaluate(t, &host, g, &q[r.clone()], &v[r.clone()], &mut self.scratch);
+            let load = a
+                .feed
+                .load(t, &host, g, &q[r.clone()], &v[r.clone()], &mut self.scratch);
             *sample = FeedSample {
                 load,
                 centre_of_mass_m: a.feed.centre_of_mass(&q[r]),

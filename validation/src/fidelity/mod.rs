@@ -8,6 +8,7 @@ mod cost;
 mod every_point;
 mod figures;
 mod minima;
+mod scheme_check;
 
 use crate::report::{write_csv, StudyResult};
 use rayon::prelude::*;
@@ -29,6 +30,9 @@ pub(super) const COST_POINT: (f64, f64) = (1.4, 104.0);
 /// Longest simulated time of a DEM point, s (the bed's windows scatter by more than the
 /// engine's tolerance; see the report).
 const DEM_MAX_S: f64 = 8.0;
+/// The DEM beds' scheme: one evaluation of the bed per step (the step is the beds'
+/// `time_step_s`, the step of their tangential history).
+const DEM_SCHEME: &str = "velocity_verlet:step_s=2.5e-5";
 
 /// One feed model of the comparison.
 pub(super) struct Variant {
@@ -42,6 +46,7 @@ pub(super) struct Variant {
 pub(super) struct Point {
     variant: usize,
     throw: f64,
+    supply: f64,
     result: Result<(SteadyState, f64), String>,
 }
 
@@ -64,9 +69,14 @@ fn variants(examples: &Path) -> StudyResult<Vec<Variant>> {
         damp_slow_modes: false,
         ..SteadyStateOptions::default()
     };
-    let dem = SteadyStateOptions {
+    // The rapier bed steps its own world; the machine around it keeps RK4.
+    let rapier = SteadyStateOptions {
         max_s: DEM_MAX_S,
         ..default.clone()
+    };
+    let dem = SteadyStateOptions {
+        scheme: DEM_SCHEME.into(),
+        ..rapier.clone()
     };
     let mut out = vec![
         Variant {
@@ -99,7 +109,7 @@ fn variants(examples: &Path) -> StudyResult<Vec<Variant>> {
             name: "rapier bed",
             origin: "rapier bed variant".into(),
             machine: MachineDescription::from_path(examples.join("feeder_frahm_rapier_bed.toml"))?,
-            options: dem.clone(),
+            options: rapier,
         });
     }
     out.push(Variant {
@@ -195,6 +205,7 @@ pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
             Point {
                 variant: v,
                 throw,
+                supply,
                 result: r
                     .map(|r| (r, t.elapsed().as_secs_f64()))
                     .map_err(|e| e.to_string()),
@@ -216,6 +227,11 @@ pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
         let wall = t.elapsed().as_secs_f64();
         costs.push((wall, r.simulated_s));
     }
+    // The DEM beds run again by RK4 at the checked supply.
+    let beds: Vec<usize> = (0..vs.len())
+        .filter(|&v| vs[v].options.scheme == DEM_SCHEME)
+        .collect();
+    let checks = scheme_check::run(&vs, &beds)?;
 
     let est = frahm_estimates(
         &CompiledMachine::compile(&vs[2].machine, &vs[2].origin)?,
@@ -242,9 +258,10 @@ pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
          {polygons} regular hexagons, {polygon_mass:.1} kg, circumradii 3.0-3.5 cm, the same \
          trough, the area-potential law with k_a = 3e10 N/m^3, restitution 0.13, friction 0.4; \
          settled once in {polygon_settle_s:.1} s). Steady \
-         states by the engine of docs/steady-state.md, RK4 at 2.5e-5 s; the particle-bed \
-         points stop at {DEM_MAX_S} s of simulated time if their windows do not agree within \
-         2e-3.\n"
+         states by the engine of docs/steady-state.md, RK4 at 2.5e-5 s, the two DEM beds \
+         `{DEM_SCHEME}` (one evaluation of the bed per step; checked against RK4 below); the \
+         particle-bed points stop at {DEM_MAX_S} s of simulated time if their windows do not \
+         agree within 2e-3.\n"
     );
     let _ = writeln!(
         md,
@@ -259,6 +276,7 @@ pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
     md.push_str(&minima_md);
     md.push_str(&every_point::every_point(&vs, &points));
     md.push_str(&cost::cost(&vs, &costs));
+    md.push_str(&scheme_check::section(&vs, &points, &beds, &checks, &costs));
     md.push_str(&figures::figures(&vs, &points, &est, out)?);
     write_csv(
         &out.join("fidelity.csv"),

@@ -1,0 +1,71 @@
+//! `Leading`: a run's system that hands its feed history to a window meter's measuring copy at
+//! every accepted step, before committing the step itself. The copy then measures the accepted
+//! state as the run's own feeds would, with no evaluation of its own to keep up (a particle bed's
+//! copy otherwise evaluates the whole bed once more per step: with velocity Verlet, as much as the
+//! run itself).
+
+use std::cell::RefCell;
+
+use vibrodyn_integrate::{FdJacobian, SecondOrderSystem};
+
+use crate::meter::WindowMeter;
+use crate::settling::Settling;
+
+/// The run (`run`) with the meter whose copy follows it; every other call is passed through.
+pub(crate) struct Leading<'r, 's, 'm> {
+    pub(crate) run: &'r mut Settling<'s, 'm>,
+    pub(crate) meter: &'r RefCell<WindowMeter<'m>>,
+}
+
+impl SecondOrderSystem for Leading<'_, '_, '_> {
+    fn dof(&self) -> usize {
+        self.run.dof()
+    }
+
+    fn acceleration(&mut self, t: f64, q: &[f64], v: &[f64], a_out: &mut [f64]) {
+        self.run.acceleration(t, q, v, a_out);
+    }
+
+    fn coordinate_name(&self, i: usize) -> Option<String> {
+        self.run.coordinate_name(i)
+    }
+
+    fn position_scale(&self, i: usize) -> Option<f64> {
+        self.run.position_scale(i)
+    }
+
+    fn velocity_scale(&self, i: usize) -> Option<f64> {
+        self.run.velocity_scale(i)
+    }
+
+    fn check_state(&self, t: f64, q: &[f64], v: &[f64]) -> Result<(), String> {
+        self.run.check_state(t, q, v)
+    }
+
+    fn begin_step(&mut self, t: f64, h: f64) {
+        self.run.begin_step(t, h);
+    }
+
+    fn accept_step(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        self.meter.borrow_mut().follow(t, self.run.machine());
+        self.run.accept_step(t, q, v);
+    }
+
+    fn fastest_period(&self) -> Option<f64> {
+        self.run.fastest_period()
+    }
+
+    fn acceleration_jacobian(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        a: &[f64],
+        work: &mut FdJacobian,
+        da_dq: &mut nalgebra::DMatrix<f64>,
+        da_dv: &mut nalgebra::DMatrix<f64>,
+    ) -> u64 {
+        self.run
+            .acceleration_jacobian(t, q, v, a, work, da_dq, da_dv)
+    }
+}
