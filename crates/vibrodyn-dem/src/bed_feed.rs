@@ -291,6 +291,8 @@ impl FeedModel for ParticleBedFeed {
             return false;
         }
         self.engine.follow(&leader.engine);
+        // The leader's histories are in the host's axes once it has placed them.
+        self.placed = leader.placed;
         self.last_valid = false;
         true
     }

@@ -52,6 +52,8 @@ pub(crate) struct ForceEngine {
     pub(crate) wall_committed: Vec<History>,
     wall_pending: Vec<History>,
     pub(crate) wall_stride: usize,
+    /// One particle's trial wall histories for [`Self::wall_load`] (reused buffer).
+    wall_trial: Vec<History>,
     pending_valid: bool,
     /// The wall load of the last evaluation.
     last_load: WallLoad,
@@ -80,6 +82,7 @@ impl ForceEngine {
             wall_committed: vec![[0.0; 2]; n * wall_stride],
             wall_pending: vec![[0.0; 2]; n * wall_stride],
             wall_stride,
+            wall_trial: vec![[0.0; 2]; wall_stride],
             pending_valid: false,
             last_load: WallLoad::default(),
             rotated: Rotated::default(),
@@ -281,7 +284,7 @@ impl ForceEngine {
             .extend(config.walls.iter().map(|w| w.to_world(frame)));
         let shapes = particles.polygons.as_deref().map(|p| (p, &self.rotated));
         let stride = self.wall_stride;
-        let mut trial = vec![[0.0; 2]; stride];
+        self.wall_trial.resize(stride, [0.0; 2]);
         let mut load = WallLoad::default();
         for k in 0..particles.len() {
             let (mut f, mut tor) = ([0.0; 2], 0.0);
@@ -296,7 +299,7 @@ impl ForceEngine {
                 particles.mass_kg[k],
                 k,
                 &self.wall_committed[k * stride..(k + 1) * stride],
-                &mut trial,
+                &mut self.wall_trial,
                 dt_hist_s,
                 &mut f,
                 &mut tor,

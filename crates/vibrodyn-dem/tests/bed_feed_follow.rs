@@ -3,10 +3,9 @@
 //! evaluation of its own between; a copy that does not follow does not. The measuring load
 //! ([`FeedModel::load`], the wall contacts alone) is the evaluation's load to the bit.
 
-use vibrodyn_dem::{
-    AreaLaw, ContactModel, LammpsGranular, MassModel, ParticleBedFeed, ParticleBedSpec,
-    RadiusDistribution, Trough, TroughEnds,
-};
+mod common;
+
+use vibrodyn_dem::ParticleBedFeed;
 use vibrodyn_feed::{FeedModel, HostState};
 
 const G: [f64; 2] = [0.0, -9.81];
@@ -18,43 +17,7 @@ fn feed(mass_kg: f64) -> ParticleBedFeed {
 
 /// Discs with the LAMMPS law, or hexagons with the area law.
 fn bed(mass_kg: f64, hexagons: bool) -> ParticleBedFeed {
-    let trough = Trough {
-        x_min_m: -0.1,
-        x_max_m: 0.1,
-        surface_y_m: 0.02,
-        ends: TroughEnds::Periodic,
-    };
-    let spec = ParticleBedSpec::new(
-        trough,
-        mass_kg,
-        RadiusDistribution::Uniform {
-            min_m: 0.0045,
-            max_m: 0.0055,
-            seed: 5,
-        },
-        if hexagons {
-            MassModel::Polygon {
-                sides: 6,
-                density_kg_per_m3: 1600.0,
-                thickness_m: 0.01,
-            }
-        } else {
-            MassModel::Sphere {
-                density_kg_per_m3: 1600.0,
-            }
-        },
-        if hexagons {
-            ContactModel::Area(AreaLaw {
-                area_stiffness_n_per_m3: 1e9,
-                restitution: 0.5,
-                friction_coefficient: 0.4,
-                tangential_stiffness_ratio: 0.5,
-            })
-        } else {
-            ContactModel::Lammps(LammpsGranular::peer_workload())
-        },
-    );
-    ParticleBedFeed::fill("bed", &spec, 2).unwrap()
+    common::periodic_trough_bed(mass_kg, hexagons).0
 }
 
 /// The host shaken along a slanted line (so that the contacts slip and the springs load).

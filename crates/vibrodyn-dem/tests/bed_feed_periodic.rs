@@ -3,35 +3,15 @@
 //! keeps its moment arm about the trough), the settled bed starts inside the trough's extent,
 //! and the centre of mass follows the integrated (unwrapped) positions.
 
-use vibrodyn_dem::{
-    ContactModel, LammpsGranular, MassModel, ParticleBedFeed, ParticleBedSpec, RadiusDistribution,
-    Trough, TroughEnds,
-};
+mod common;
+
+use vibrodyn_dem::{ParticleBedFeed, Trough};
 use vibrodyn_feed::{FeedModel, HostState};
 
 const G: [f64; 2] = [0.0, -9.81];
 
 fn feed() -> (ParticleBedFeed, Trough) {
-    let trough = Trough {
-        x_min_m: -0.1,
-        x_max_m: 0.1,
-        surface_y_m: 0.02,
-        ends: TroughEnds::Periodic,
-    };
-    let spec = ParticleBedSpec::new(
-        trough,
-        0.1,
-        RadiusDistribution::Uniform {
-            min_m: 0.0045,
-            max_m: 0.0055,
-            seed: 5,
-        },
-        MassModel::Sphere {
-            density_kg_per_m3: 1600.0,
-        },
-        ContactModel::Lammps(LammpsGranular::peer_workload()),
-    );
-    (ParticleBedFeed::fill("bed", &spec, 2).unwrap(), trough)
+    common::periodic_trough_bed(0.1, false)
 }
 
 #[test]

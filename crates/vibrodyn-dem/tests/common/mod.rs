@@ -2,7 +2,8 @@
 #![allow(dead_code)]
 
 use vibrodyn_dem::{
-    BedConfig, ContactModel, DemBed, LammpsGranular, MassModel, Particles, Wall, WallFrame,
+    AreaLaw, BedConfig, ContactModel, DemBed, LammpsGranular, MassModel, ParticleBedFeed,
+    ParticleBedSpec, Particles, RadiusDistribution, Trough, TroughEnds, Wall, WallFrame,
 };
 
 /// Sphere density of the peer workload \[kg/m³\].
@@ -74,4 +75,46 @@ pub fn lammps_collision(pair: bool, v_imp: f64) -> (f64, u64) {
         v[1] / v_imp
     };
     (e, contact_steps)
+}
+
+/// A settled bed of `mass_kg` on a 0.2 m periodic trough (surface at 0.02 m), radii 4.5-5.5 mm,
+/// density 1600 kg/m³: discs with the LAMMPS law, or hexagons 1 cm thick with the area law.
+pub fn periodic_trough_bed(mass_kg: f64, hexagons: bool) -> (ParticleBedFeed, Trough) {
+    let trough = Trough {
+        x_min_m: -0.1,
+        x_max_m: 0.1,
+        surface_y_m: 0.02,
+        ends: TroughEnds::Periodic,
+    };
+    let spec = ParticleBedSpec::new(
+        trough,
+        mass_kg,
+        RadiusDistribution::Uniform {
+            min_m: 0.0045,
+            max_m: 0.0055,
+            seed: 5,
+        },
+        if hexagons {
+            MassModel::Polygon {
+                sides: 6,
+                density_kg_per_m3: RHO,
+                thickness_m: 0.01,
+            }
+        } else {
+            MassModel::Sphere {
+                density_kg_per_m3: RHO,
+            }
+        },
+        if hexagons {
+            ContactModel::Area(AreaLaw {
+                area_stiffness_n_per_m3: 1e9,
+                restitution: 0.5,
+                friction_coefficient: 0.4,
+                tangential_stiffness_ratio: 0.5,
+            })
+        } else {
+            ContactModel::Lammps(LammpsGranular::peer_workload())
+        },
+    );
+    (ParticleBedFeed::fill("bed", &spec, 2).unwrap(), trough)
 }
