@@ -45,7 +45,10 @@ pub use tune::{
     frahm_estimates, tune, FrahmEstimates, TuneError, TunePoint, TuneResult, TuneStage,
     TUNE_SCAN_POINTS,
 };
-pub use warnings::{result_warnings, step_limit_s, step_warning, Warning, POWER_BALANCE_TOLERANCE};
+pub use warnings::{
+    result_warnings, sampling_warning, step_limit_s, step_warning, Warning,
+    POWER_BALANCE_TOLERANCE, QUADRATURE_TOLERANCE,
+};
 pub use work_precision::{
     custom_sweep, initial_state, observed_order, reference_measurement, rows_csv, work_precision,
     ReferenceReport, WorkPrecisionReport, WorkPrecisionRow, WorkPrecisionSpec,

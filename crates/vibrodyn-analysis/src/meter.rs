@@ -62,6 +62,9 @@ pub struct WindowMeasure {
     pub transport_velocity_m_s: Option<f64>,
     /// Times of the first feed's impacts on its host, s.
     pub impacts_s: Vec<f64>,
+    /// Largest time between two consecutive measured states of the window, s (the step of the
+    /// window's trapezoidal quadrature).
+    pub largest_sample_interval_s: f64,
 }
 
 impl WindowMeasure {
@@ -117,6 +120,8 @@ struct Window {
     flight_start: Option<f64>,
     impacts: Vec<f64>,
     step_index: usize,
+    /// Largest time between consecutive samples so far, s.
+    largest_interval: f64,
 }
 
 /// A flight shorter than this fraction of the excitation period is a bounce of a landing, not a
@@ -173,6 +178,7 @@ impl<'m> WindowMeter<'m> {
             flight_start: None,
             impacts: Vec::new(),
             step_index: 0,
+            largest_interval: 0.0,
         });
     }
 
@@ -208,6 +214,7 @@ impl<'m> WindowMeter<'m> {
                 }
                 if let Some(&(tp, fp)) = w.force_samples.last() {
                     let dt = t - tp;
+                    w.largest_interval = w.largest_interval.max(dt);
                     let k = (((0.5 * (t + tp) - w.t0) / w.period).floor().max(0.0) as usize)
                         .min(w.periods.len() - 1);
                     let f = p.ground_force_n;
@@ -343,6 +350,7 @@ impl<'m> WindowMeter<'m> {
             },
             transport_velocity_m_s: transport,
             impacts_s: w.impacts.clone(),
+            largest_sample_interval_s: w.largest_interval,
         })
     }
 }

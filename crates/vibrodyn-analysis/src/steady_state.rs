@@ -20,7 +20,7 @@ use crate::leading::Leading;
 use crate::limits::{check_step_budget, Budget, LimitError};
 use crate::meter::{impact_phase, Reference, WindowMeasure, WindowMeter};
 use crate::settling::{Settling, SlowModes};
-use crate::warnings::{result_warnings, step_warning, Warning};
+use crate::warnings::{result_warnings, sampling_warning, step_warning, Warning};
 use std::cell::RefCell;
 use std::f64::consts::PI;
 use vibrodyn_build::{BuildError, CompiledMachine};
@@ -95,7 +95,7 @@ pub struct RunState {
 impl Default for SteadyStateOptions {
     fn default() -> Self {
         SteadyStateOptions {
-            scheme: "rk4:step_s=2.5e-5".into(),
+            scheme: vibrodyn_integrate::DEFAULT_SCHEME.into(),
             periods_per_window: 20,
             settle_min_s: 2.0,
             max_s: 40.0,
@@ -470,6 +470,8 @@ pub fn steady_state_observed(
     // The windows that count: those after the settling damper was switched off.
     let mut counted: Vec<SteadyState> = Vec::new();
     let mut last_damped: Option<SteadyState> = None;
+    // The quadrature warning of the last window (adaptive schemes only).
+    let mut sampling: Option<Warning> = None;
     let mut damped_s = 0.0;
     let mut settling = Settling::new(
         &mut system,
@@ -508,7 +510,7 @@ pub fn steady_state_observed(
                 }),
                 ..with_uncertainty(last.clone(), &counted, false, 0)
             };
-            return Ok(with_warnings(machine, result, step_warning));
+            return Ok(with_warnings(machine, result, [&step_warning, &sampling]));
         }
         settling.set_period(2.0 * PI / omega_ref);
         meter.borrow_mut().start(t, span, omega_ref);
@@ -538,6 +540,7 @@ pub fn steady_state_observed(
             return Err(SteadyStateError::Evaluation { t_s: t, source });
         }
         let measure = meter.borrow().finish().expect("the window was started");
+        sampling = sampling_warning(&scheme, &measure, measure.omega_rad_s);
         t += span;
         let result = window_result(&measure, omega_ref, w_ss, g, t - t_start, history.len() + 1);
         check_finite(&result, t)?;
@@ -604,7 +607,7 @@ pub fn steady_state_observed(
                 }),
                 ..result
             };
-            return Ok(with_warnings(machine, result, step_warning));
+            return Ok(with_warnings(machine, result, [&step_warning, &sampling]));
         }
     }
 }
@@ -649,11 +652,11 @@ fn with_uncertainty(
 fn with_warnings(
     machine: &CompiledMachine,
     mut result: SteadyState,
-    step: Option<Warning>,
+    run: [&Option<Warning>; 2],
 ) -> SteadyState {
     result.eccentricity_m = machine.eccentricity_m();
     result.warnings = result_warnings(machine, &result);
-    result.warnings.extend(step);
+    result.warnings.extend(run.into_iter().flatten().cloned());
     result
 }
 

@@ -1,6 +1,7 @@
 //! What makes a computed steady state untrustworthy, found by checks with stated tolerances: a run
 //! that did not converge, a rotor beyond its motor's breakdown (stalled), a power balance that
-//! does not close, a fixed step beyond the explicit stability limit the tool states.
+//! does not close, a fixed step beyond the explicit stability limit the tool states, an adaptive
+//! scheme's steps too long for the window's quadrature.
 //!
 //! A warning does not make a run fail: the result is still written (a sweep through resonance
 //! legitimately holds stalled points). The command line prints every warning and, with
@@ -51,6 +52,21 @@ pub enum Warning {
         achieved: f64,
         /// Steady states computed.
         runs: usize,
+    },
+    /// An adaptive scheme's uneven steps measured too far apart for the window's trapezoidal
+    /// quadrature: its relative error, estimated as `(2 w dt)^2 / 12` for samples `dt` apart (a
+    /// signal at the excitation frequency `w` times the demodulating `e^{-i w t}` oscillates at
+    /// `2 w`), exceeds [`QUADRATURE_TOLERANCE`] (docs/integrators.md, "Why not `dopri5` in a
+    /// steady state"). Equal steps do not have this error.
+    CoarseSampling {
+        /// The scheme.
+        scheme: String,
+        /// The largest time between consecutive measured states of the last window, s.
+        interval_s: f64,
+        /// The excitation period, s.
+        period_s: f64,
+        /// The estimated relative quadrature error, `(2 w dt)^2 / 12`.
+        error_estimate: f64,
     },
     /// An explicit fixed step longer than the fastest period over pi (docs/integrators.md).
     StepBeyondLimit {
@@ -107,6 +123,21 @@ impl std::fmt::Display for Warning {
                  rotor)",
                 100.0 * (achieved / target - 1.0)
             ),
+            Warning::CoarseSampling {
+                scheme,
+                interval_s,
+                period_s,
+                error_estimate,
+            } => write!(
+                f,
+                "{scheme} measured states up to {interval_s:.3e} s apart ({:.1} per excitation \
+                 period of {period_s:.4} s) with uneven steps: the window's quadrature may be off \
+                 by about {:.2} % (tolerance {:.1} %); cap the step (`max_step_s`), measure every \
+                 step (--sample-every 1) or use a fixed-step scheme",
+                period_s / interval_s.max(f64::MIN_POSITIVE),
+                100.0 * error_estimate,
+                100.0 * QUADRATURE_TOLERANCE
+            ),
             Warning::StepBeyondLimit {
                 scheme,
                 step_s,
@@ -119,6 +150,30 @@ impl std::fmt::Display for Warning {
             ),
         }
     }
+}
+
+/// The largest estimated relative error of a window's trapezoidal quadrature over uneven steps,
+/// `(2 w dt)^2 / 12`, that passes without a warning: 1e-3, a tenth of the 1 % the sweeps are run at.
+pub const QUADRATURE_TOLERANCE: f64 = 1e-3;
+
+/// The [`Warning::CoarseSampling`] of a window of `measure` at the excitation frequency
+/// `omega_rad_s`, for an adaptive `scheme` (fixed steps are equal and give none).
+pub fn sampling_warning(
+    scheme: &Scheme,
+    measure: &crate::WindowMeasure,
+    omega_rad_s: f64,
+) -> Option<Warning> {
+    if scheme.step_s().is_some() {
+        return None;
+    }
+    let interval_s = measure.largest_sample_interval_s;
+    let error_estimate = (2.0 * omega_rad_s * interval_s).powi(2) / 12.0;
+    (error_estimate > QUADRATURE_TOLERANCE).then(|| Warning::CoarseSampling {
+        scheme: scheme.name().to_string(),
+        interval_s,
+        period_s: 2.0 * std::f64::consts::PI / omega_rad_s,
+        error_estimate,
+    })
 }
 
 /// The explicit step limit of `machine`: its fastest period over pi, if it reports one.

@@ -1,7 +1,7 @@
 //! The steady-state engine's bounds and warnings (docs/limits.md) on the machine of Fig. 5:
 //! `max_s` is a hard limit, a window longer than it is refused, the step count and the wall
-//! clock stop a run with their reason, and an explicit step beyond the stated stability limit is
-//! flagged.
+//! clock stop a run with their reason, an explicit step beyond the stated stability limit is
+//! flagged, and so are an adaptive scheme's uneven steps measured too far apart.
 
 use vibrodyn_analysis::{
     run_point, steady_state, LimitError, Settings, SteadyStateError, SteadyStateOptions, Warning,
@@ -102,4 +102,49 @@ fn a_step_beyond_the_stability_limit_is_flagged() {
         .parse()
         .unwrap();
     assert!(vibrodyn_analysis::step_warning(&m, &implicit).is_none());
+}
+
+/// An adaptive scheme whose long, uneven steps are measured too far apart is flagged, with an
+/// estimate of the quadrature error that covers the error it makes against a converged fixed
+/// step; equal steps measured as far apart are not flagged (and are accurate).
+#[test]
+fn coarse_uneven_sampling_is_flagged_with_an_estimate_that_covers_its_error() {
+    let (mut d, path) = example("fig5/feeder_no_feed.toml");
+    d.motors
+        .iter_mut()
+        .for_each(|m| m.synchronous_speed_rad_s = 104.0);
+    let m = CompiledMachine::compile(&d, &path).unwrap();
+    let run = |scheme: &str| {
+        let options = SteadyStateOptions {
+            scheme: scheme.into(),
+            ..Default::default()
+        };
+        steady_state(&m, &options).unwrap()
+    };
+    let reference = run("rk4:step_s=1e-4");
+    let coarse_fixed = run("rk4:step_s=1e-3");
+    assert!(
+        coarse_fixed.warnings.is_empty(),
+        "{:?}",
+        coarse_fixed.warnings
+    );
+    let fixed_error = coarse_fixed.foundation_force_n / reference.foundation_force_n - 1.0;
+    assert!(
+        fixed_error.abs() < vibrodyn_analysis::QUADRATURE_TOLERANCE,
+        "{fixed_error:e}"
+    );
+    let adaptive = run("dopri5:rtol=1e-6");
+    let estimate = adaptive
+        .warnings
+        .iter()
+        .find_map(|w| match w {
+            Warning::CoarseSampling { error_estimate, .. } => Some(*error_estimate),
+            _ => None,
+        })
+        .expect("the coarse sampling is flagged");
+    let error = adaptive.foundation_force_n / reference.foundation_force_n - 1.0;
+    assert!(
+        error.abs() > vibrodyn_analysis::QUADRATURE_TOLERANCE && error.abs() <= estimate,
+        "error {error:e}, estimate {estimate:e}"
+    );
 }

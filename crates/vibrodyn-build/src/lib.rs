@@ -31,6 +31,7 @@ mod machine;
 pub mod provenance;
 mod registry;
 mod rules;
+mod scheme_advice;
 
 pub use compiled::{compile_count, CompiledMachine, Inputs, Motor, Roles};
 pub use error::BuildError;
@@ -41,6 +42,7 @@ pub use registry::{
     BuiltFeed, ElementBuilder, ElementContext, FeedBuilder, FeedContext, MachineParts, Registry,
 };
 pub use rules::Rules;
+pub use scheme_advice::{advise_scheme, SchemeAdvice, MACHINE_SCHEME};
 
 use vibrodyn_description::{CoordinateSource, MachineDescription};
 use vibrodyn_harmonic::LinearModel;

@@ -1,7 +1,7 @@
 //! The registries of feed models and force elements: a model joins with one registration, and
 //! every command that reads a description can then use it.
 
-use crate::{BuildError, Rules};
+use crate::{BuildError, Rules, SchemeAdvice};
 use std::sync::OnceLock;
 use vibrodyn_description::{ElementDescription, FeedDescription};
 use vibrodyn_feed::FeedModel;
@@ -49,6 +49,16 @@ pub trait FeedBuilder: Send + Sync {
 
     /// Reads and checks the table's own keys and builds the feed; every error names its key.
     fn build(&self, context: &FeedContext<'_>) -> Result<BuiltFeed, BuildError>;
+
+    /// The scheme this model advises for integrating a machine that carries `feed`, from the
+    /// table as written (a key it needs that is missing or wrong leaves the default advice; the
+    /// build reports it), or `None` if the feed leaves the machine's own scheme standing (a feed
+    /// that only adds rigid parts). Default: [`SchemeAdvice::unmeasured`], the library default,
+    /// for a model with dynamics of its own that has measured no scheme.
+    fn advised_scheme(&self, feed: &FeedDescription) -> Option<SchemeAdvice> {
+        let _ = feed;
+        Some(SchemeAdvice::unmeasured(self.model()))
+    }
 }
 
 /// What a force-element builder sees: the `[[element]]` table and the rules helper that names its

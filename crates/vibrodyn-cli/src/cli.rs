@@ -179,9 +179,12 @@ pub struct ControlArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct SteadyArgs {
     /// Integration scheme, e.g. `rk4:step_s=2.5e-5`, `rkc:step_s=3.5e-5,stages=3` (the validation
-    /// sweep's, docs/integrators.md) or `dopri5:rtol=1e-6`.
-    #[arg(long, default_value = "rk4:step_s=2.5e-5")]
-    pub scheme: String,
+    /// sweep's) or `velocity_verlet:step_s=2.5e-5` (default: the scheme advised for the
+    /// description's feeds, printed at the start: `rk4:step_s=1.25e-5` for layered columns,
+    /// velocity Verlet at the bed's `time_step_s` for a particle bed, `rk4:step_s=1e-4` for the
+    /// machine alone; docs/integrators.md, "Which scheme for which feed model").
+    #[arg(long)]
+    pub scheme: Option<String>,
     /// Largest simulated time of one point, s.
     #[arg(long, default_value_t = 40.0, allow_negative_numbers = true)]
     pub max_time: f64,

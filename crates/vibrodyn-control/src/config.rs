@@ -225,7 +225,7 @@ fn default_max_steps() -> u64 {
 }
 
 fn default_scheme() -> String {
-    "rk4:step_s=2.5e-5".into()
+    vibrodyn_integrate::DEFAULT_SCHEME.into()
 }
 fn default_sample_every() -> usize {
     4

@@ -64,7 +64,9 @@ pub use observer::{NoObserver, Observer, Trajectory};
 pub use options::RunOptions;
 pub use rk4::Rk4;
 pub use rkc::Rkc;
-pub use scheme::{Dopri5Config, FixedStepConfig, HhtAlphaConfig, RkcConfig, Scheme};
+pub use scheme::{
+    Dopri5Config, FixedStepConfig, HhtAlphaConfig, RkcConfig, Scheme, DEFAULT_SCHEME,
+};
 pub use state::State;
 pub use stats::Stats;
 pub use std::ops::ControlFlow;

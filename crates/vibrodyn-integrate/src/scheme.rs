@@ -172,6 +172,10 @@ impl HhtAlphaConfig {
     }
 }
 
+/// The library's default scheme, in the [`Scheme`] syntax: classic RK4 at 2.5e-5 s (the
+/// steady-state engine's, the control runs' and the Python module's default).
+pub const DEFAULT_SCHEME: &str = "rk4:step_s=2.5e-5";
+
 /// The integration scheme and its parameters, selected by name.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "scheme", rename_all = "snake_case", try_from = "RawScheme")]

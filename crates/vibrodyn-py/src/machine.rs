@@ -69,6 +69,15 @@ impl Machine {
         r
     }
 
+    /// `scheme`, or the scheme advised for this machine's feeds (the command line's default:
+    /// `vibrodyn_build::advise_scheme`).
+    fn scheme_or_advised(&self, scheme: Option<&str>) -> String {
+        scheme.map_or_else(
+            || vibrodyn_build::advise_scheme(&self.machine, &self.registry()).scheme,
+            str::to_string,
+        )
+    }
+
     /// The error a Python law raised in the last run, if one did (it is then cleared).
     fn law_failure(&self) -> Option<PyErr> {
         self.failure
@@ -253,8 +262,9 @@ impl Machine {
     /// One steady state in the time domain, as `vibrodyn run`: `(result, metadata)`. `K` is the
     /// throw to achieve (`K_linear=True`: the linear rule's eccentricity, as `--K-linear`);
     /// `plain_settling=True` settles without the slow-mode damper (`--plain-settling`).
+    /// `scheme=None` runs the scheme advised for the machine's feeds, as the command line does.
     #[pyo3(signature = (*, synchronous_speed=None, feed_mass=None, K=None, eccentricity=None,
-        scheme="rk4:step_s=2.5e-5", max_time=40.0, min_time=2.0, tolerance=2e-3,
+        scheme=None, max_time=40.0, min_time=2.0, tolerance=2e-3,
         window_periods=20, sample_every=4, max_wall_time=None, progress=None, K_linear=false,
         plain_settling=false))]
     #[allow(clippy::too_many_arguments, non_snake_case)]
@@ -265,7 +275,7 @@ impl Machine {
         feed_mass: Option<f64>,
         K: Option<f64>,
         eccentricity: Option<f64>,
-        scheme: &str,
+        scheme: Option<&str>,
         max_time: f64,
         min_time: f64,
         tolerance: f64,
@@ -276,12 +286,13 @@ impl Machine {
         K_linear: bool,
         plain_settling: bool,
     ) -> PyResult<Bound<'py, PyTuple>> {
+        let scheme = self.scheme_or_advised(scheme);
         let mut s = steady_args(
             synchronous_speed,
             feed_mass,
             K,
             eccentricity,
-            scheme,
+            &scheme,
             max_time,
             min_time,
             tolerance,
@@ -371,7 +382,7 @@ impl Machine {
     /// the supply speeds, `K`, `feed_mass`, `eccentricity` lists, `vary` a dict of path to
     /// values; `(columns, metadata)`.
     #[pyo3(signature = (*, omega, K=None, feed_mass=None, eccentricity=None, vary=None,
-        scheme="rk4:step_s=2.5e-5", max_time=40.0, min_time=2.0, tolerance=2e-3,
+        scheme=None, max_time=40.0, min_time=2.0, tolerance=2e-3,
         window_periods=20, sample_every=4, threads=None, progress=None))]
     #[allow(clippy::too_many_arguments, non_snake_case)]
     fn sweep<'py>(
@@ -382,7 +393,7 @@ impl Machine {
         feed_mass: Option<Vec<f64>>,
         eccentricity: Option<Vec<f64>>,
         vary: Option<Bound<'py, PyDict>>,
-        scheme: &str,
+        scheme: Option<&str>,
         max_time: f64,
         min_time: f64,
         tolerance: f64,
@@ -391,12 +402,13 @@ impl Machine {
         threads: Option<usize>,
         progress: Option<Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyTuple>> {
+        let scheme = self.scheme_or_advised(scheme);
         let mut s = steady_args(
             None,
             None,
             None,
             None,
-            scheme,
+            &scheme,
             max_time,
             min_time,
             tolerance,
@@ -485,7 +497,7 @@ impl Machine {
     /// The supply speed of the smallest foundation force, as `vibrodyn tune`: `(result,
     /// metadata)`.
     #[pyo3(signature = (*, bracket=(95.0, 115.0), K=None, feed_mass=None, eccentricity=None,
-        omega_tolerance=0.05, scheme="rk4:step_s=2.5e-5", max_time=40.0, min_time=2.0,
+        omega_tolerance=0.05, scheme=None, max_time=40.0, min_time=2.0,
         tolerance=2e-3, progress=None))]
     #[allow(clippy::too_many_arguments, non_snake_case)]
     fn tune<'py>(
@@ -496,18 +508,19 @@ impl Machine {
         feed_mass: Option<f64>,
         eccentricity: Option<f64>,
         omega_tolerance: f64,
-        scheme: &str,
+        scheme: Option<&str>,
         max_time: f64,
         min_time: f64,
         tolerance: f64,
         progress: Option<Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyTuple>> {
+        let scheme = self.scheme_or_advised(scheme);
         let mut s = steady_args(
             None,
             feed_mass,
             K,
             eccentricity,
-            scheme,
+            &scheme,
             max_time,
             min_time,
             tolerance,

@@ -48,7 +48,10 @@ def test_steady_state_equals_the_command_line(cli, tmp_path):
     out = tmp_path / "r.json"
     args = ["--max-time", "1.2", "--min-time", "0", "--window-periods", "6", "--K", "1.4"]
     subprocess.run([cli, "run", example("feeder_frahm.toml"), *args, "--json", out], check=True)
-    expected = json.loads(out.read_text())["steady_state"]
+    written = json.loads(out.read_text())
+    # Both ran the scheme advised for layered columns (the command line records it).
+    assert written["scheme"] == "rk4:step_s=1.25e-5"
+    expected = written["steady_state"]
     got = vibrodyn.load(example("feeder_frahm.toml")).steady_state(
         max_time=1.2, min_time=0, window_periods=6, K=1.4
     )

@@ -11,7 +11,8 @@
 //! surface_angle_rad = 0.0     # direction of the surface in the host frame (default 0)
 //! ```
 
-use crate::{BuildError, BuiltFeed, FeedBuilder, FeedContext, MachineParts};
+use crate::{BuildError, BuiltFeed, FeedBuilder, FeedContext, MachineParts, SchemeAdvice};
+use vibrodyn_description::FeedDescription;
 use serde::Deserialize;
 use vibrodyn_mbs::{BodySpec, JointSpec};
 
@@ -46,5 +47,10 @@ impl FeedBuilder for AddedMass {
             )],
             elements: Vec::new(),
         }))
+    }
+
+    /// None: the feed is a rigid part of the machine, whose own scheme stands.
+    fn advised_scheme(&self, _feed: &FeedDescription) -> Option<SchemeAdvice> {
+        None
     }
 }

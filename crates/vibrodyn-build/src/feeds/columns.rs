@@ -16,7 +16,8 @@
 //! contact.tangential = { law = "regularised_coulomb", ... }
 //! ```
 
-use crate::{BuildError, BuiltFeed, FeedBuilder, FeedContext};
+use crate::{BuildError, BuiltFeed, FeedBuilder, FeedContext, SchemeAdvice};
+use vibrodyn_description::FeedDescription;
 use serde::Deserialize;
 use vibrodyn_contact::{ContactParameters, TangentialLaw};
 use vibrodyn_feed::LayeredColumns;
@@ -109,5 +110,18 @@ impl FeedBuilder for Columns {
             r.fail(key, rule)
         })?;
         Ok(BuiltFeed::Model(Box::new(columns)))
+    }
+
+    /// RK4 at 1.25e-5 s: the setting of `vibrodyn-bench feeder`'s settled table within 1 % of
+    /// the converged foundation force at both feed masses and both throws (the regularised
+    /// friction and branch switch of eq. 7 make every scheme first order there, so coarser
+    /// steps are outside 1 % at the lighter feed; docs/integrators.md).
+    fn advised_scheme(&self, _feed: &FeedDescription) -> Option<SchemeAdvice> {
+        Some(SchemeAdvice {
+            scheme: "rk4:step_s=1.25e-5".into(),
+            reason: "layered columns: the step within 1 % of the converged settled force at \
+                     both feed masses and both throws (vibrodyn-bench feeder)"
+                .into(),
+        })
     }
 }

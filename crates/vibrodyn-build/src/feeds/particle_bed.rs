@@ -8,7 +8,8 @@
 //! key equals the bed's. The path is confined to the output folder (`crate::files`).
 
 use super::bed_geometry::{split, BedGeometry};
-use crate::{BuildError, BuiltFeed, FeedBuilder, FeedContext, Rules};
+use crate::{BuildError, BuiltFeed, FeedBuilder, FeedContext, Rules, SchemeAdvice};
+use vibrodyn_description::FeedDescription;
 use serde::Deserialize;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -92,6 +93,25 @@ impl FeedBuilder for ParticleBed {
     fn build(&self, c: &FeedContext<'_>) -> Result<BuiltFeed, BuildError> {
         let (feed, _) = settled_bed(c)?;
         Ok(BuiltFeed::Model(Box::new(feed)))
+    }
+
+    /// Velocity Verlet at the bed's `time_step_s`: one evaluation of the bed per step against
+    /// RK4's five; the contacts set the step, not the scheme's order (docs/dem.md, "Which
+    /// scheme"; the fidelity study checks it against RK4 at the same step).
+    fn advised_scheme(&self, feed: &FeedDescription) -> Option<SchemeAdvice> {
+        let step_s = feed.parameters.get("time_step_s").and_then(|v| match v {
+            toml::Value::Float(x) => Some(*x),
+            toml::Value::Integer(i) => Some(*i as f64),
+            _ => None,
+        });
+        match step_s {
+            Some(h) if h.is_finite() && h > 0.0 => Some(SchemeAdvice {
+                scheme: format!("velocity_verlet:step_s={h:e}"),
+                reason: "particle bed: one evaluation of the bed per step, at its time_step_s"
+                    .into(),
+            }),
+            _ => Some(SchemeAdvice::unmeasured(self.model())),
+        }
     }
 }
 

@@ -8,9 +8,9 @@ use vibrodyn_description::MachineDescription;
 
 /// Runs the command.
 pub fn run(args: &RunArgs) -> Result<(), CliError> {
-    let options = steady_options(&args.steady)?;
     let model = args.model.load()?;
     let machine = &model.machine;
+    let options = steady_options(&args.steady, machine)?;
     let origin = model.origin.clone();
     check_knobs(
         machine,
@@ -46,7 +46,12 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     crate::say!("{}", table(machine, &result, args.throw).trim_end())?;
     if let Some(path) = &args.json {
         let json = crate::provenance::with_json(
-            serde_json::json!({ "machine": machine.machine.name, "settings": settings, "steady_state": result }),
+            serde_json::json!({
+                "machine": machine.machine.name,
+                "settings": settings,
+                "scheme": options.scheme,
+                "steady_state": result,
+            }),
             &model.provenance,
         );
         let text = serde_json::to_string_pretty(&json).map_err(|e| CliError::output(path, e))?;

@@ -22,8 +22,12 @@ fn check_value(flag: &'static str, x: f64, zero_ok: bool) -> Result<(), CliError
     Err(CliError::Argument { flag, rule })
 }
 
-/// The steady-state options of `args`, checked.
-pub(crate) fn steady_options(args: &SteadyArgs) -> Result<SteadyStateOptions, CliError> {
+/// The steady-state options of `args` for `machine`, checked; without `--scheme`, the scheme
+/// advised for the machine's feeds ([`vibrodyn_build::advise_scheme`]), said on standard error.
+pub(crate) fn steady_options(
+    args: &SteadyArgs,
+    machine: &MachineDescription,
+) -> Result<SteadyStateOptions, CliError> {
     check_value("max-time", args.max_time, false)?;
     if !(args.min_time.is_finite() && args.min_time >= 0.0 && args.min_time <= args.max_time) {
         return Err(CliError::Argument {
@@ -42,12 +46,24 @@ pub(crate) fn steady_options(args: &SteadyArgs) -> Result<SteadyStateOptions, Cl
             rule: "must be at least 1".into(),
         });
     }
-    let scheme = args
-        .scheme
+    let text = match &args.scheme {
+        Some(text) => text.clone(),
+        None => {
+            let advice =
+                vibrodyn_build::advise_scheme(machine, vibrodyn_build::Registry::standard());
+            crate::note!(
+                "scheme: {} ({}; --scheme to choose another)",
+                advice.scheme,
+                advice.reason
+            );
+            advice.scheme
+        }
+    };
+    let scheme = text
         .parse::<vibrodyn_integrate::Scheme>()
         .map_err(|e| CliError::Argument {
             flag: "scheme",
-            rule: format!("`{}`: {e}", args.scheme),
+            rule: format!("`{text}`: {e}"),
         })?;
     vibrodyn_analysis::check_step_budget(&scheme, args.max_time, args.max_steps).map_err(|e| {
         CliError::Argument {
@@ -56,7 +72,7 @@ pub(crate) fn steady_options(args: &SteadyArgs) -> Result<SteadyStateOptions, Cl
         }
     })?;
     Ok(SteadyStateOptions {
-        scheme: args.scheme.clone(),
+        scheme: text,
         max_s: args.max_time,
         settle_min_s: args.min_time,
         tolerance: args.tolerance,

@@ -8,7 +8,6 @@ use vibrodyn_analysis::{frahm_estimates, tune, Settings, TuneStage};
 
 /// Runs the command.
 pub fn run(args: &TuneArgs) -> Result<(), CliError> {
-    let options = steady_options(&args.steady)?;
     if !(args.omega_tolerance.is_finite() && args.omega_tolerance > 0.0) {
         return Err(CliError::Argument {
             flag: "omega-tolerance",
@@ -17,6 +16,7 @@ pub fn run(args: &TuneArgs) -> Result<(), CliError> {
     }
     let model = args.model.load()?;
     let machine = &model.machine;
+    let options = steady_options(&args.steady, machine)?;
     let origin = model.origin.clone();
     check_knobs(
         machine,
@@ -126,6 +126,7 @@ pub fn run(args: &TuneArgs) -> Result<(), CliError> {
             serde_json::json!({
                 "machine": machine.machine.name,
                 "settings": base,
+                "scheme": options.scheme,
                 "bracket_rad_s": [args.bracket.0, args.bracket.1],
                 "omega_tolerance_rad_s": args.omega_tolerance,
                 "result": result,

@@ -122,7 +122,8 @@ class Machine:
         """One steady state in the time domain, as ``vibrodyn run`` (its JSON's
         ``steady_state``): ``synchronous_speed``, ``feed_mass``, ``K``, ``eccentricity``,
         ``scheme``, ``max_time``, ``min_time``, ``tolerance``, ``window_periods``,
-        ``sample_every``, ``max_wall_time``; ``progress(t_ms, max_ms)``."""
+        ``sample_every``, ``max_wall_time``; ``progress(t_ms, max_ms)``. Without ``scheme``,
+        the scheme advised for the machine's feeds, as the command line."""
         return _result(self._inner.steady_state(progress=progress, **options))
 
     def run(

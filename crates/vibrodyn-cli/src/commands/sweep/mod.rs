@@ -160,9 +160,9 @@ fn open_or_resume(
 
 /// Runs the command.
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
-    let options = steady_options(&args.steady)?;
     let model = args.model.load()?;
     let machine = &model.machine;
+    let options = steady_options(&args.steady, machine)?;
     let origin = model.origin.clone();
     let varied: Vec<Varied> = args
         .vary

@@ -158,11 +158,12 @@ fn kind(name: &str) -> FieldKind {
 }
 
 /// The kinds of warning a row may list (`vibrodyn_analysis::Warning`).
-const WARNING_KINDS: [&str; 5] = [
+const WARNING_KINDS: [&str; 6] = [
     "not_converged",
     "rotor_stalled",
     "power_balance",
     "throw_missed",
+    "coarse_sampling",
     "step_beyond_limit",
 ];
 
