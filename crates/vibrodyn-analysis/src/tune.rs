@@ -1,6 +1,7 @@
 //! Tuning: the synchronous (supply) speed of the motors that minimises the force sent to the
-//! foundation, by a coarse scan of a bracket followed by a golden-section search, and the paper's
-//! closed-form estimates of that speed (eqs. 11 and 13) read from the description.
+//! foundation, by a coarse scan of a bracket followed by Brent's minimisation (parabolic steps
+//! through the three best points, golden-section steps where a parabola cannot be trusted), and
+//! the paper's closed-form estimates of that speed (eqs. 11 and 13) read from the description.
 
 use crate::{run_point, Settings, SteadyStateError, SteadyStateOptions};
 use vibrodyn_build::CompiledMachine;
@@ -15,8 +16,10 @@ pub const TUNE_SCAN_POINTS: usize = 7;
 pub enum TuneStage {
     /// The coarse scan over the whole bracket.
     Scan,
-    /// The golden-section refinement.
-    Golden,
+    /// The refinement around the best scan point (Brent's method; `golden` in files written
+    /// before it replaced a plain golden-section search).
+    #[serde(alias = "golden")]
+    Refine,
 }
 
 /// One evaluated steady state of the search.
@@ -44,7 +47,7 @@ pub struct TunePoint {
 pub struct TuneResult {
     /// The evaluated point with the smallest foundation force.
     pub best: TunePoint,
-    /// Final interval of the golden-section search, rad/s (its width is at most the tolerance).
+    /// Final interval of the refinement, rad/s (its width is at most the tolerance).
     pub final_interval_rad_s: (f64, f64),
     /// True if the smallest force of the coarse scan lay at an end of the bracket: the true
     /// minimum may then lie outside it (widen the bracket).
@@ -77,9 +80,10 @@ pub enum TuneError {
 /// The synchronous speed in `bracket` (rad/s) that minimises the foundation force of the steady
 /// state, with `base` applied to `machine` at every point (its synchronous speed is replaced).
 ///
-/// A scan of [`TUNE_SCAN_POINTS`] points over the bracket picks the best point; a golden-section
-/// search then refines the interval between its neighbours until it is at most `tolerance_rad_s`
-/// wide. The result is the best evaluated point; `at_bracket_end` flags a scan minimum at an end.
+/// A scan of [`TUNE_SCAN_POINTS`] points over the bracket picks the best point; Brent's method
+/// ([`refine`]) then narrows the interval between its neighbours until it is at most
+/// `tolerance_rad_s` wide. The result is the best evaluated point; `at_bracket_end` flags a scan
+/// minimum at an end.
 pub fn tune(
     machine: &MachineDescription,
     origin: &str,
@@ -133,29 +137,22 @@ pub fn tune(
     }
     let i_best = (0..n).min_by(|&a, &b| fs[a].total_cmp(&fs[b])).unwrap_or(0);
     let at_bracket_end = i_best == 0 || i_best == n - 1;
-    let (mut a, mut b) = (xs[i_best.saturating_sub(1)], xs[(i_best + 1).min(n - 1)]);
-    let inv_phi = (5f64.sqrt() - 1.0) / 2.0;
-    if b - a > tolerance_rad_s {
-        let mut c = b - inv_phi * (b - a);
-        let mut d = a + inv_phi * (b - a);
-        let mut fc = eval(c, TuneStage::Golden)?;
-        let mut fd = eval(d, TuneStage::Golden)?;
-        while b - a > tolerance_rad_s {
-            if fc < fd {
-                b = d;
-                d = c;
-                fd = fc;
-                c = b - inv_phi * (b - a);
-                fc = eval(c, TuneStage::Golden)?;
-            } else {
-                a = c;
-                c = d;
-                fc = fd;
-                d = a + inv_phi * (b - a);
-                fd = eval(d, TuneStage::Golden)?;
-            }
-        }
-    }
+    let (lo_i, hi_i) = (i_best.saturating_sub(1), (i_best + 1).min(n - 1));
+    // The scan's best point and its neighbours start the refinement: the better neighbour is the
+    // second-best point, the other the third.
+    let (second, third) = if fs[lo_i] <= fs[hi_i] {
+        (lo_i, hi_i)
+    } else {
+        (hi_i, lo_i)
+    };
+    let start = Bracket {
+        a: xs[lo_i],
+        b: xs[hi_i],
+        best: (xs[i_best], fs[i_best]),
+        second: (xs[second], fs[second]),
+        third: (xs[third], fs[third]),
+    };
+    let (a, b) = refine(start, tolerance_rad_s, |x| eval(x, TuneStage::Refine))?;
     let best = evaluations
         .iter()
         .min_by(|p, q| p.foundation_force_n.total_cmp(&q.foundation_force_n))
@@ -170,6 +167,100 @@ pub fn tune(
         at_bracket_end,
         evaluations,
     })
+}
+
+/// An interval `[a, b]` around a minimum and the three lowest points known in it, `(x, f)`.
+#[derive(Debug, Clone, Copy)]
+struct Bracket {
+    a: f64,
+    b: f64,
+    best: (f64, f64),
+    second: (f64, f64),
+    third: (f64, f64),
+}
+
+/// Brent's minimisation of `f` on `start` (Brent 1973, "Algorithms for minimization without
+/// derivatives", ch. 5; the form of Press et al., "Numerical Recipes", 10.3): each step fits a
+/// parabola through the three lowest points and evaluates its vertex if it lies inside the
+/// interval and the step is less than half the step before last, else a golden-section step into
+/// the larger part; the interval shrinks around the lowest point. Stops when the interval is at
+/// most `tolerance` wide and returns it. A step is at least a quarter of `tolerance`, so two
+/// evaluations are never closer than that.
+fn refine<E>(
+    start: Bracket,
+    tolerance: f64,
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+) -> Result<(f64, f64), E> {
+    const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 - sqrt 5) / 2
+    let Bracket { mut a, mut b, .. } = start;
+    let ((mut x, mut fx), (mut w, mut fw), (mut v, mut fv)) =
+        (start.best, start.second, start.third);
+    let tol1 = 0.25 * tolerance;
+    let tol2 = 2.0 * tol1;
+    // The step before last; its length starts at the interval so that a first parabola is tried.
+    let (mut d, mut e) = (0.0_f64, b - a);
+    loop {
+        let xm = 0.5 * (a + b);
+        if (x - xm).abs() <= tol2 - 0.5 * (b - a) {
+            return Ok((a, b));
+        }
+        let golden = |x: f64| if x >= xm { a - x } else { b - x };
+        let mut parabolic = None;
+        if e.abs() > tol1 {
+            let r = (x - w) * (fx - fv);
+            let q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            let mut q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            if p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x) {
+                let step = p / q;
+                let u = x + step;
+                parabolic = Some(if u - a < tol2 || b - u < tol2 {
+                    tol1.copysign(xm - x)
+                } else {
+                    step
+                });
+            }
+        }
+        match parabolic {
+            Some(step) => {
+                e = d;
+                d = step;
+            }
+            None => {
+                e = golden(x);
+                d = GOLDEN * e;
+            }
+        }
+        let u = if d.abs() >= tol1 {
+            x + d
+        } else {
+            x + tol1.copysign(d)
+        };
+        let fu = f(u)?;
+        if fu <= fx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
 }
 
 /// The paper's closed-form tuning speeds of a Frahm-eliminator feeder, with the numbers they use.
@@ -300,6 +391,81 @@ mod tests {
         assert!(frahm_estimates(&compiled(&m), None)
             .unwrap_err()
             .contains("no spring"));
+    }
+
+    /// Runs [`refine`] on `f` over the scan-like start `(a, x, b)`; returns the final interval
+    /// and the evaluated abscissae.
+    fn refined(f: impl Fn(f64) -> f64, a: f64, x: f64, b: f64, tol: f64) -> ((f64, f64), Vec<f64>) {
+        let (second, third) = if f(a) <= f(b) { (a, b) } else { (b, a) };
+        let start = Bracket {
+            a,
+            b,
+            best: (x, f(x)),
+            second: (second, f(second)),
+            third: (third, f(third)),
+        };
+        let mut at = Vec::new();
+        let interval = refine::<()>(start, tol, |u| {
+            at.push(u);
+            Ok(f(u))
+        })
+        .unwrap();
+        (interval, at)
+    }
+
+    #[test]
+    fn brent_lands_on_a_parabola_at_once_and_keeps_the_tolerance() {
+        let ((a, b), at) = refined(|x| 3.0 + (x - 104.3).powi(2), 100.0, 103.3, 106.7, 0.05);
+        assert!(b - a <= 0.05 && a <= 104.3 && 104.3 <= b, "{a}..{b}");
+        // The first parabola through three points of a parabola is its vertex.
+        assert!((at[0] - 104.3).abs() < 1e-9, "{at:?}");
+        // Two evaluations are never closer than a quarter of the tolerance.
+        for (i, u) in at.iter().enumerate() {
+            for w in &at[..i] {
+                assert!((u - w).abs() >= 0.25 * 0.05 * (1.0 - 1e-12), "{at:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn brent_brackets_the_minimum_of_other_shapes_within_the_tolerance() {
+        // Each: the function, its minimiser (to 1e-6, by a search on a grid) and a scan's best
+        // point with its neighbours.
+        type Shape<'a> = (&'a dyn Fn(f64) -> f64, f64, [f64; 3]);
+        let shapes: [Shape; 3] = [
+            // A resonance-like curve: the force of an eliminator near its tuning.
+            (
+                &|x: f64| ((x - 104.7).powi(2) + 0.3).sqrt() * (1.0 + 0.1 * (x - 100.0)),
+                f64::NAN,
+                [100.0, 103.3, 106.7],
+            ),
+            // Not smooth at the minimum.
+            (
+                &|x: f64| (x - 105.9).abs().powf(1.5),
+                105.9,
+                [103.3, 106.7, 110.0],
+            ),
+            // Flat (quartic) at the minimum, near the interval's end.
+            (&|x: f64| (x - 106.6).powi(4), 106.6, [103.3, 106.7, 110.0]),
+        ];
+        let tol = 0.05;
+        for (f, x_min, [a, x, b]) in shapes {
+            assert!(f(x) < f(a) && f(x) < f(b), "a scan bracket");
+            let x_min = if x_min.is_nan() {
+                let grid = (0..=((b - a) * 1e6) as usize).map(|i| a + i as f64 * 1e-6);
+                grid.fold(a, |p, u| if f(u) < f(p) { u } else { p })
+            } else {
+                x_min
+            };
+            let ((lo, hi), at) = refined(f, a, x, b, tol);
+            assert!(
+                hi - lo <= tol && lo <= x_min && x_min <= hi,
+                "{lo}..{hi} for {x_min}"
+            );
+            // No more than twice the steps of a golden-section search to the same width.
+            let golden = ((tol / (b - a)).ln() / 0.618_034_f64.ln()).ceil() as usize + 1;
+            assert!(at.len() <= 2 * golden, "{} evaluations", at.len());
+        }
     }
 
     #[test]

@@ -25,7 +25,7 @@ pub enum Command {
     /// Steady states over a grid of supply speeds, throws, feed masses and eccentricities, in
     /// parallel, resumable and shardable, one CSV row per point.
     Sweep(SweepArgs),
-    /// The supply speed that minimises the foundation force (scan + golden section).
+    /// The supply speed that minimises the foundation force (scan + Brent refinement).
     Tune(TuneArgs),
     /// Joins the shard files of a sweep (`--shard i/n`) into one sorted CSV.
     Merge(MergeArgs),

@@ -408,7 +408,10 @@ fn tune_finds_the_eliminator_speed_inside_the_bracket() {
     );
     // The best point is the smallest force of all evaluated, and clearly below the ends'.
     let evals = r["evaluations"].as_array().unwrap();
-    assert!(evals.len() >= 9, "scan + golden section: {}", evals.len());
+    let scan = vibrodyn_analysis::TUNE_SCAN_POINTS;
+    assert!(evals.len() > scan, "scan + refinement: {}", evals.len());
+    assert!(evals[..scan].iter().all(|e| e["stage"] == "scan"));
+    assert!(evals[scan..].iter().all(|e| e["stage"] == "refine"));
     for e in evals {
         assert!(e["foundation_force_n"].as_f64().unwrap() >= force);
     }

@@ -48,7 +48,7 @@ pub fn run(args: &TuneArgs) -> Result<(), CliError> {
         args.omega_tolerance,
     )?;
     crate::say!(
-        "{:>5}  {:>25}  {:>19}  {:>20}  {:>7}  converged",
+        "{:>6}  {:>25}  {:>19}  {:>20}  {:>7}  converged",
         "stage",
         "synchronous speed [rad/s]",
         "rotor speed [rad/s]",
@@ -57,10 +57,10 @@ pub fn run(args: &TuneArgs) -> Result<(), CliError> {
     )?;
     for p in &result.evaluations {
         crate::say!(
-            "{:>5}  {:>25.4}  {:>19.4}  {:>20.3}  {:>7.4}  {}",
+            "{:>6}  {:>25.4}  {:>19.4}  {:>20.3}  {:>7.4}  {}",
             match p.stage {
                 TuneStage::Scan => "scan",
-                TuneStage::Golden => "gold",
+                TuneStage::Refine => "refine",
             },
             p.synchronous_speed_rad_s,
             p.omega_rad_s,
