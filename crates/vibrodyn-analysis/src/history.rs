@@ -128,6 +128,13 @@ impl<'m, W: Write> HistoryWriter<'m, W> {
         self.copy.commit(t, q, v);
     }
 
+    /// Takes the run's feed history over before the run commits the step ending at `t` (see
+    /// [`crate::MeasuringCopy::follow`]); the next [`Self::observe`] then measures without
+    /// committing a history of its own.
+    pub fn follow(&mut self, t: f64, leader: &vibrodyn_mbs::FedMachine<'_>) {
+        self.copy.follow(t, leader);
+    }
+
     /// Rows written so far.
     pub fn rows(&self) -> usize {
         self.rows
@@ -140,5 +147,15 @@ impl<'m, W: Write> HistoryWriter<'m, W> {
         }
         self.out.flush().map_err(|e| e.to_string())?;
         Ok((self.out, self.rows))
+    }
+}
+
+impl<W: Write> crate::StepWatcher for HistoryWriter<'_, W> {
+    fn follow(&mut self, t: f64, leader: &vibrodyn_mbs::FedMachine<'_>) {
+        HistoryWriter::follow(self, t, leader);
+    }
+
+    fn observe(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        HistoryWriter::observe(self, t, q, v);
     }
 }

@@ -1,20 +1,19 @@
-//! `Leading`: a run's system that hands its feed history to a window meter's measuring copy at
-//! every accepted step, before committing the step itself. The copy then measures the accepted
-//! state as the run's own feeds would, with no evaluation of its own to keep up (a particle bed's
-//! copy otherwise evaluates the whole bed once more per step: with velocity Verlet, as much as the
-//! run itself).
-
-use std::cell::RefCell;
+//! `Leading`: a run's system that hands its machine to the measuring copies that follow it (a
+//! window meter's, a history writer's) at every accepted step, before committing the step
+//! itself. A copy then measures the accepted state as the run's own feeds would, with no
+//! evaluation of its own to keep up (a particle bed's copy otherwise evaluates the whole bed once
+//! more per step: with velocity Verlet, as much as the run itself).
 
 use vibrodyn_integrate::{FdJacobian, SecondOrderSystem};
+use vibrodyn_mbs::FedMachine;
 
-use crate::meter::WindowMeter;
 use crate::settling::Settling;
 
-/// The run (`run`) with the meter whose copy follows it; every other call is passed through.
+/// The run (`run`) with what follows it (`follow`, told the accepted time and the run's machine
+/// before each commit); every other call is passed through.
 pub(crate) struct Leading<'r, 's, 'm> {
     pub(crate) run: &'r mut Settling<'s, 'm>,
-    pub(crate) meter: &'r RefCell<WindowMeter<'m>>,
+    pub(crate) follow: &'r dyn Fn(f64, &FedMachine<'_>),
 }
 
 impl SecondOrderSystem for Leading<'_, '_, '_> {
@@ -47,7 +46,7 @@ impl SecondOrderSystem for Leading<'_, '_, '_> {
     }
 
     fn accept_step(&mut self, t: f64, q: &[f64], v: &[f64]) {
-        self.meter.borrow_mut().follow(t, self.run.machine());
+        (self.follow)(t, self.run.machine());
         self.run.accept_step(t, q, v);
     }
 

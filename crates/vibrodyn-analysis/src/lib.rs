@@ -21,6 +21,7 @@ mod steady_state;
 mod throw;
 mod tune;
 mod warnings;
+mod watcher;
 mod work_precision;
 
 pub use accumulator::HarmonicAccumulator;
@@ -35,8 +36,8 @@ pub use point::{study_point, PointOutcome};
 pub use quantity::{Measurement, Meter, Quantity};
 pub use settings::Settings;
 pub use steady_state::{
-    run_point, steady_state, steady_state_observed, PowerAverages, RunState, SteadyState,
-    SteadyStateError, SteadyStateOptions, StepObserver, TimeSeries,
+    run_point, steady_state, steady_state_observed, steady_state_watched, PowerAverages, RunState,
+    SteadyState, SteadyStateError, SteadyStateOptions, StepObserver, TimeSeries,
 };
 pub use throw::{
     steady_state_at_throw, steady_state_at_throw_observed, ThrowTarget, DEFAULT_THROW_TOLERANCE,
@@ -49,6 +50,7 @@ pub use warnings::{
     result_warnings, sampling_warning, step_limit_s, step_warning, Warning,
     POWER_BALANCE_TOLERANCE, QUADRATURE_TOLERANCE,
 };
+pub use watcher::StepWatcher;
 pub use work_precision::{
     custom_sweep, initial_state, observed_order, reference_measurement, rows_csv, work_precision,
     ReferenceReport, WorkPrecisionReport, WorkPrecisionRow, WorkPrecisionSpec,

@@ -21,6 +21,7 @@ use crate::limits::{check_step_budget, Budget, LimitError};
 use crate::meter::{impact_phase, Reference, WindowMeasure, WindowMeter};
 use crate::settling::{Settling, SlowModes};
 use crate::warnings::{result_warnings, sampling_warning, step_warning, Warning};
+use crate::watcher::StepWatcher;
 use std::cell::RefCell;
 use std::f64::consts::PI;
 use vibrodyn_build::{BuildError, CompiledMachine};
@@ -376,6 +377,15 @@ fn statistically_steady(windows: &[SteadyState], b: usize, tolerance: f64) -> bo
 /// Told every accepted state `(t, q, v)` of a run.
 pub type StepObserver<'a> = dyn FnMut(f64, &[f64], &[f64]) + 'a;
 
+/// A [`StepObserver`] as a [`StepWatcher`] that only observes.
+struct Observing<'o, 'a>(&'o mut StepObserver<'a>);
+
+impl StepWatcher for Observing<'_, '_> {
+    fn observe(&mut self, t: f64, q: &[f64], v: &[f64]) {
+        (self.0)(t, q, v)
+    }
+}
+
 /// Runs the compiled `machine` (its supply and parameters as set) to its steady state.
 pub fn steady_state(
     machine: &CompiledMachine,
@@ -384,12 +394,22 @@ pub fn steady_state(
     steady_state_observed(machine, options, &mut |_, _, _| {})
 }
 
-/// [`steady_state`], with `observer` told every accepted state `(t, q, v)` of the run (for a
-/// time history, [`crate::HistoryWriter`]).
+/// [`steady_state`], with `observer` told every accepted state `(t, q, v)` of the run.
 pub fn steady_state_observed(
     machine: &CompiledMachine,
     options: &SteadyStateOptions,
     observer: &mut StepObserver<'_>,
+) -> Result<SteadyState, SteadyStateError> {
+    steady_state_watched(machine, options, &mut Observing(observer))
+}
+
+/// [`steady_state`], with `watcher` told every accepted state `(t, q, v)` of the run and, before
+/// each commit, the run's machine (for a time history, [`crate::HistoryWriter`], which then
+/// measures without evaluating its copy once more per step).
+pub fn steady_state_watched(
+    machine: &CompiledMachine,
+    options: &SteadyStateOptions,
+    watcher: &mut dyn StepWatcher,
 ) -> Result<SteadyState, SteadyStateError> {
     let scheme: Scheme = options
         .scheme
@@ -451,8 +471,9 @@ pub fn steady_state_observed(
     } else {
         SlowModes::default()
     };
-    // In a cell: the run hands its feed history to the meter's copy at every accepted step
-    // ([`Leading`]), and the observer measures on that copy.
+    // In cells: the run hands its feed history to the meter's copy and to the observer at every
+    // accepted step ([`Leading`]), and both then measure the accepted state.
+    let observer = RefCell::new(watcher);
     let meter = RefCell::new(WindowMeter::new(
         machine.system(),
         trough,
@@ -514,9 +535,13 @@ pub fn steady_state_observed(
         }
         settling.set_period(2.0 * PI / omega_ref);
         meter.borrow_mut().start(t, span, omega_ref);
+        let follow = |ts: f64, leader: &vibrodyn_mbs::FedMachine<'_>| {
+            meter.borrow_mut().follow(ts, leader);
+            observer.borrow_mut().follow(ts, leader);
+        };
         let mut leading = Leading {
             run: &mut settling,
-            meter: &meter,
+            follow: &follow,
         };
         let outcome = integrate(
             &mut leading,
@@ -526,7 +551,7 @@ pub fn steady_state_observed(
             &mut state,
             &mut |ts: f64, q: &[f64], v: &[f64]| {
                 meter.borrow_mut().observe(ts, q, v);
-                observer(ts, q, v);
+                observer.borrow_mut().observe(ts, q, v);
                 budget.tick(ts)
             },
         );
@@ -589,7 +614,7 @@ pub fn steady_state_observed(
                     omega_ref,
                     options,
                     &mut budget,
-                    observer,
+                    &mut **observer.borrow_mut(),
                 )?)
             } else {
                 None
@@ -703,7 +728,7 @@ fn record(
     omega: f64,
     options: &SteadyStateOptions,
     budget: &mut Budget,
-    observer: &mut StepObserver<'_>,
+    observer: &mut dyn StepWatcher,
 ) -> Result<TimeSeries, SteadyStateError> {
     let span = options.record_periods as f64 * 2.0 * PI / omega;
     let mut series = TimeSeries {
@@ -728,7 +753,7 @@ fn record(
                 series.trough_m.push(trough);
             }
             k += 1;
-            observer(ts, q, v);
+            observer.observe(ts, q, v);
             budget.tick(ts)
         },
     )

@@ -95,3 +95,76 @@ fn a_tiny_bed_runs_to_a_steady_state_measurement() {
         "bed centre {v} m/s, trough {peak} m/s"
     );
 }
+
+/// The rows of a history written by a writer that takes the run's bed history over before each
+/// commit (`steady_state_watched`) and by one that commits its own copy every step
+/// (`steady_state_observed` with a closure), and the two runs' forces.
+fn histories(scheme: &str) -> (Vec<String>, Vec<String>, f64, f64) {
+    use vibrodyn_analysis::{steady_state_observed, steady_state_watched, HistoryWriter};
+    let m = feeder_with_tiny_bed();
+    let machine = vibrodyn_build::CompiledMachine::compile(&m, "test").unwrap();
+    let options = SteadyStateOptions {
+        scheme: scheme.into(),
+        max_s: 0.2,
+        ..short()
+    };
+    let mut following = HistoryWriter::new(&machine, 7, Vec::new()).unwrap();
+    let a = steady_state_watched(&machine, &options, &mut following).unwrap();
+    let mut committing = HistoryWriter::new(&machine, 7, Vec::new()).unwrap();
+    let b = steady_state_observed(&machine, &options, &mut |t, q, v| {
+        committing.observe(t, q, v)
+    })
+    .unwrap();
+    let lines = |w: HistoryWriter<'_, Vec<u8>>| {
+        let (bytes, _) = w.finish().unwrap();
+        String::from_utf8(bytes)
+            .unwrap()
+            .lines()
+            .map(String::from)
+            .collect::<Vec<_>>()
+    };
+    let (rows_a, rows_b) = (lines(following), lines(committing));
+    (rows_a, rows_b, a.foundation_force_n, b.foundation_force_n)
+}
+
+/// The largest relative difference of the bed's load columns between the rows `a` and `b`;
+/// panics if any other column differs.
+fn load_difference(a: &[String], b: &[String]) -> f64 {
+    assert!(
+        a.len() > 100 && a.len() == b.len(),
+        "{} and {} rows",
+        a.len(),
+        b.len()
+    );
+    let header: Vec<&str> = a[0].split(',').collect();
+    let mut largest = 0.0_f64;
+    for (x, y) in a.iter().zip(b).skip(1) {
+        for ((name, u), v) in header.iter().zip(x.split(',')).zip(y.split(',')) {
+            if u != v {
+                assert!(name.starts_with("feed.load_"), "{name}: {u} vs {v}");
+                let (u, v): (f64, f64) = (u.parse().unwrap(), v.parse().unwrap());
+                largest = largest.max((u - v).abs() / u.abs().max(v.abs()));
+            }
+        }
+    }
+    largest
+}
+
+/// Under RK4 the run commits its bed's history from an evaluation at the accepted state, as a
+/// committing copy does: the two writers' rows agree, the bed's load to rounding (the copies sum
+/// the wall contacts in their own neighbour order) and every other column to the byte. Under
+/// velocity Verlet the run commits the history of its last evaluation (the accepted positions
+/// with the predicted velocities): the following writer measures that history, the committing
+/// one a history of its own, and the bed's load on the trough (its tangential wall springs) tells
+/// them apart. Either way the run is the same run.
+#[test]
+fn a_following_history_writer_measures_the_runs_own_bed_history() {
+    let (a, b, fa, fb) = histories("rk4:step_s=2.5e-5");
+    assert_eq!(fa.to_bits(), fb.to_bits());
+    let rounding = load_difference(&a, &b);
+    assert!(rounding < 1e-10, "{rounding:e}");
+    let (a, b, fa, fb) = histories("velocity_verlet:step_s=2.5e-5");
+    assert_eq!(fa.to_bits(), fb.to_bits());
+    let apart = load_difference(&a, &b);
+    assert!(apart > 1e-6, "{apart:e}");
+}

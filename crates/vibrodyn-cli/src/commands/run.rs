@@ -86,13 +86,11 @@ fn with_history(
     let mut writer =
         vibrodyn_analysis::HistoryWriter::new(machine, every, std::io::BufWriter::new(file))
             .map_err(|e| CliError::output(path, e))?;
-    let result = vibrodyn_analysis::steady_state_observed(machine, options, &mut |t, q, v| {
-        writer.observe(t, q, v)
-    })
-    .map(|mut r| {
-        r.throw_iterations = iterations;
-        r
-    });
+    let result =
+        vibrodyn_analysis::steady_state_watched(machine, options, &mut writer).map(|mut r| {
+            r.throw_iterations = iterations;
+            r
+        });
     let rows = writer.rows();
     let written = writer.finish().map_err(|e| CliError::output(path, e));
     match (result, written) {
