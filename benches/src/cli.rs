@@ -14,11 +14,12 @@ usage:
       (default system two_mass, repeats 5); --plot also writes FILE_rhs_evals.png
   vibrodyn-bench energy [--plot FILE.png] [--out FILE.csv]
       long-run energy error of symplectic Euler, velocity Verlet and RK4 on a Kepler orbit
-  vibrodyn-bench feeder [--model FILE.toml] [--repeats N]
+  vibrodyn-bench feeder [--model FILE.toml] [--repeats N] [--speed-only]
       simulated seconds per wall second on one core of the machine alone and with its feed,
-      each against rk4 at 2.5e-5 s timed in the same process; the foundation-force error of
-      every scheme against a converged rk4 reference at 400 and 800 kg, K = 1.4 and 2.2; and
-      the wall time of one steady state
+      each against rk4 at 2.5e-5 s timed in the same process, and of each at its advised
+      scheme; the foundation-force error of every scheme against a converged rk4 reference at
+      400 and 800 kg, K = 1.4 and 2.2; and the wall time of one steady state (--speed-only:
+      the speed table alone)
   vibrodyn-bench --help";
 
 /// A parsed command line.
@@ -48,6 +49,8 @@ pub enum Command {
         model: PathBuf,
         /// Timings per figure (the median is reported).
         repeats: usize,
+        /// The speed table alone (no error tables, no steady states).
+        speed_only: bool,
     },
     /// The energy study.
     Energy {
@@ -134,15 +137,21 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
         }
         "feeder" => {
             let (mut model, mut n) = (crate::feeder::default_feeder_path(), 3);
+            let mut speed_only = false;
             let mut it = rest.iter();
             while let Some(flag) = it.next() {
                 match flag.as_str() {
                     "--model" => model = path(flag, value(flag, &mut it)?)?,
                     "--repeats" => n = repeats(flag, value(flag, &mut it)?)?,
+                    "--speed-only" => speed_only = true,
                     other => return Err(format!("unknown option `{other}` for `feeder`")),
                 }
             }
-            Ok(Command::Feeder { model, repeats: n })
+            Ok(Command::Feeder {
+                model,
+                repeats: n,
+                speed_only,
+            })
         }
         other => Err(format!(
             "unknown command `{other}` (known: ratios, work-precision, energy, feeder)"

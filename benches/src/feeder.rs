@@ -8,7 +8,7 @@ use crate::timing::median_seconds;
 use std::path::{Path, PathBuf};
 use vibrodyn_analysis::WorkPrecisionSpec;
 use vibrodyn_analysis::{steady_state, work_precision, Quantity, SteadyStateOptions};
-use vibrodyn_build::CompiledMachine;
+use vibrodyn_build::{advise_scheme, CompiledMachine, Registry};
 use vibrodyn_description::MachineDescription;
 use vibrodyn_integrate::work_precision::Sweep;
 use vibrodyn_integrate::{integrate, NoObserver, Scheme};
@@ -233,15 +233,15 @@ fn settled_table(description: &MachineDescription, origin: &str) -> Result<Strin
     Ok(out)
 }
 
-/// The report: speed with and without feed against the baseline, the force errors on the
-/// point set, and one steady state.
-pub fn report(path: &Path, repeats: usize) -> Result<String, String> {
+/// The report: speed with and without feed against the baseline, and at each one's advised
+/// scheme; unless `speed_only`, the force errors on the point set and one steady state.
+pub fn report(path: &Path, repeats: usize, speed_only: bool) -> Result<String, String> {
     let description = MachineDescription::from_path(path).map_err(|e| e.to_string())?;
     let origin = path.display().to_string();
     let machine = CompiledMachine::compile(&description, &origin).map_err(|e| e.to_string())?;
-    let mut bare = description.clone();
-    bare.feeds.clear();
-    let bare = CompiledMachine::compile(&bare, &origin).map_err(|e| e.to_string())?;
+    let mut bare_description = description.clone();
+    bare_description.feeds.clear();
+    let bare = CompiledMachine::compile(&bare_description, &origin).map_err(|e| e.to_string())?;
     let seconds = 2.0;
     let baseline: Scheme = BASELINE_SCHEME.parse().map_err(|e| format!("{e}"))?;
     let base_bare = median_integration_s(repeats, &bare, &baseline, seconds)?;
@@ -268,6 +268,27 @@ pub fn report(path: &Path, repeats: usize) -> Result<String, String> {
             base_fed / t_fed,
             t_fed / t_bare
         ));
+    }
+    for (label, m, d, base) in [
+        ("machine alone", &bare, &bare_description, base_bare),
+        ("with feed", &machine, &description, base_fed),
+    ] {
+        let advice = advise_scheme(d, Registry::standard());
+        let scheme: Scheme = advice
+            .scheme
+            .parse()
+            .map_err(|e| format!("{}: {e}", advice.scheme))?;
+        let t = median_integration_s(repeats, m, &scheme, seconds)?;
+        out.push_str(&format!(
+            "{label} at its advised scheme {} ({}): {:.1} sim s / wall s, {:.2} x baseline\n",
+            advice.scheme,
+            advice.reason,
+            seconds / t,
+            base / t
+        ));
+    }
+    if speed_only {
+        return Ok(out);
     }
     out.push_str(&format!(
         "\nfoundation-force error (first-harmonic amplitude over the last {ERROR_WINDOW_S} s of \

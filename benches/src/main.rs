@@ -37,7 +37,11 @@ fn run(command: Command) -> Result<(), String> {
                 );
             }
         }
-        Command::Feeder { model, repeats } => print!("{}", feeder::report(&model, repeats)?),
+        Command::Feeder {
+            model,
+            repeats,
+            speed_only,
+        } => print!("{}", feeder::report(&model, repeats, speed_only)?),
         Command::Energy { plot, out } => {
             print!("{}", energy::study(plot.as_deref(), out.as_deref())?)
         }

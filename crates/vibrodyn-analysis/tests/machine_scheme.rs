@@ -1,10 +1,11 @@
-//! The machine's own scheme (`vibrodyn_build::MACHINE_SCHEME`, what the command line runs a
-//! machine with no feed of dynamics of its own with) is converged in the steady state: the
-//! paper's feeder without feed, and with 800 kg as an added mass, settle to the foundation force
-//! of RK4 at an eighth of its step.
+//! The machine's own scheme (what the command line runs a machine with no feed of dynamics of
+//! its own with, `vibrodyn_build::advise_scheme_up_to`) is converged in the steady state: the
+//! paper's feeder without feed, at three supply speeds across the trough's resonance and the
+//! larger throw, and with 800 kg as an added mass (which keeps `MACHINE_SCHEME`), settle to the
+//! foundation force of RK4 at an eighth of the advised step.
 
 use vibrodyn_analysis::{steady_state, SteadyStateOptions};
-use vibrodyn_build::{CompiledMachine, MACHINE_SCHEME};
+use vibrodyn_build::{advise_scheme_up_to, CompiledMachine, Registry, MACHINE_SCHEME};
 use vibrodyn_description::{FeedDescription, MachineDescription};
 
 /// The largest relative force difference allowed: a tenth of the 1 % the sweeps are run at.
@@ -20,6 +21,36 @@ fn settled_force_n(machine: &CompiledMachine, scheme: &str) -> f64 {
     result.foundation_force_n
 }
 
+/// RK4 at an eighth of the step of `scheme`.
+fn eighth(scheme: &str) -> String {
+    let h = scheme
+        .parse::<vibrodyn_integrate::Scheme>()
+        .unwrap()
+        .step_s()
+        .unwrap();
+    format!("rk4:step_s={:e}", h / 8.0)
+}
+
+/// The advised scheme of `d` at the supply `omega_rad_s`, and its force against RK4 at an
+/// eighth of its step, with the throw aimed at `throw` by the linear rule.
+fn check(d: &MachineDescription, path: &str, omega_rad_s: f64, throw: f64) -> String {
+    let advice = advise_scheme_up_to(d, Registry::standard(), Some(omega_rad_s)).scheme;
+    let mut machine = CompiledMachine::compile(d, path).unwrap();
+    machine.set_supply(omega_rad_s).unwrap();
+    machine.aim_linear_throw(throw).unwrap();
+    let coarse = settled_force_n(&machine, &advice);
+    let fine = eighth(&advice);
+    let reference = settled_force_n(&machine, &fine);
+    let difference = (coarse / reference - 1.0).abs();
+    assert!(
+        difference < TOLERANCE,
+        "{} feeds at {omega_rad_s} rad/s, K {throw}: {coarse} N at {advice} against \
+         {reference} N at {fine}",
+        d.feeds.len()
+    );
+    advice
+}
+
 #[test]
 fn the_machine_scheme_settles_to_the_converged_force() {
     let path = format!(
@@ -27,6 +58,13 @@ fn the_machine_scheme_settles_to_the_converged_force() {
         env!("CARGO_MANIFEST_DIR")
     );
     let alone = MachineDescription::from_path(&path).unwrap();
+    for omega in [90.0, 104.0, 125.0] {
+        let advice = check(&alone, &path, omega, 2.2);
+        assert_ne!(
+            advice, MACHINE_SCHEME,
+            "the machine's own step is the longer one"
+        );
+    }
     let mut loaded = alone.clone();
     loaded.feeds.push(FeedDescription {
         model: "added_mass".into(),
@@ -35,24 +73,5 @@ fn the_machine_scheme_settles_to_the_converged_force() {
         mass_kg: 800.0,
         parameters: Default::default(),
     });
-    let fine = format!(
-        "rk4:step_s={:e}",
-        MACHINE_SCHEME
-            .parse::<vibrodyn_integrate::Scheme>()
-            .unwrap()
-            .step_s()
-            .unwrap()
-            / 8.0
-    );
-    for d in [alone, loaded] {
-        let machine = CompiledMachine::compile(&d, &path).unwrap();
-        let coarse = settled_force_n(&machine, MACHINE_SCHEME);
-        let reference = settled_force_n(&machine, &fine);
-        let difference = (coarse / reference - 1.0).abs();
-        assert!(
-            difference < TOLERANCE,
-            "{} feeds: {coarse} N at {MACHINE_SCHEME} against {reference} N at {fine}",
-            d.feeds.len()
-        );
-    }
+    assert_eq!(check(&loaded, &path, 104.0, 2.2), MACHINE_SCHEME);
 }

@@ -387,6 +387,22 @@ impl CompiledMachine {
         speeds.all(|w| w == first).then_some(first)
     }
 
+    /// The highest excitation frequency the machine starts with, rad/s: its fixed excitation
+    /// frequency, else the fastest of its motors' supplies (None without either).
+    pub fn excitation_top_rad_s(&self) -> Option<f64> {
+        use vibrodyn_description::ExcitationFrequencyDescription;
+        if let Some(ExcitationFrequencyDescription::Fixed { omega_rad_s }) =
+            &self.description().machine.excitation_frequency
+        {
+            return Some(*omega_rad_s);
+        }
+        self.motors
+            .iter()
+            .map(|m| self.controls[m.control].value(0.0))
+            .filter(|w| w.is_finite())
+            .reduce(f64::max)
+    }
+
     /// The first rotor's eccentricity, m.
     pub fn eccentricity_m(&self) -> Option<f64> {
         self.rotors.first().map(|r| r.eccentricity_m)

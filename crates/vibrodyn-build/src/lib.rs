@@ -42,7 +42,10 @@ pub use registry::{
     BuiltFeed, ElementBuilder, ElementContext, FeedBuilder, FeedContext, MachineParts, Registry,
 };
 pub use rules::Rules;
-pub use scheme_advice::{advise_scheme, SchemeAdvice, MACHINE_SCHEME};
+pub use scheme_advice::{
+    advise_scheme, advise_scheme_up_to, machine_step_s, SchemeAdvice, MACHINE_SCHEME,
+    MACHINE_STEP_RAD,
+};
 
 use vibrodyn_description::{CoordinateSource, MachineDescription};
 use vibrodyn_harmonic::LinearModel;

@@ -70,6 +70,17 @@ impl CompiledMachine {
         })
     }
 
+    /// The highest undamped natural frequency of the linearized machine (feeds as added mass,
+    /// rotors turning), rad/s; None when the machine cannot be linearized or has no elastic mode.
+    pub fn fastest_natural_frequency_rad_s(&self) -> Option<f64> {
+        let linear = self.linearize().ok()?.linearization.linear;
+        let w = linear
+            .natural_frequencies_rad_s()?
+            .into_iter()
+            .fold(0.0, f64::max);
+        (w > 0.0 && w.is_finite()).then_some(w)
+    }
+
     /// The [`LinearStart`] of the machine at `omega_rad_s`.
     pub fn linear_start(&self, omega_rad_s: f64) -> Result<LinearStart, BuildError> {
         let linearized = self.linearize()?;

@@ -3,8 +3,8 @@
 //! default for a user's feed model that states none.
 
 use vibrodyn_build::{
-    advise_scheme, BuildError, BuiltFeed, FeedBuilder, FeedContext, MachineParts, Registry,
-    MACHINE_SCHEME,
+    advise_scheme, advise_scheme_up_to, machine_step_s, BuildError, BuiltFeed, FeedBuilder,
+    FeedContext, MachineParts, Registry, MACHINE_SCHEME, MACHINE_STEP_RAD,
 };
 use vibrodyn_description::MachineDescription;
 use vibrodyn_integrate::DEFAULT_SCHEME;
@@ -48,7 +48,7 @@ fn advice(feeds: &[&str], registry: &Registry) -> (String, String) {
 }
 
 #[test]
-fn the_machine_alone_and_rigid_feeds_keep_the_machines_scheme() {
+fn a_machine_of_unknown_time_scales_and_an_added_mass_keep_the_conservative_step() {
     let r = Registry::standard();
     assert_eq!(advice(&[], r).0, MACHINE_SCHEME);
     let added =
@@ -95,4 +95,61 @@ fn a_feed_model_that_states_no_scheme_gets_the_library_default() {
     let (scheme, reason) = advice(&[&silent], &r);
     assert_eq!(scheme, DEFAULT_SCHEME);
     assert!(reason.contains("`silent`"), "{reason}");
+}
+
+/// `MACHINE` with the trough on a vertical spring of `stiffness` N/m (no feed, no excitation).
+fn on_a_spring(stiffness: f64) -> MachineDescription {
+    let text = format!(
+        "{MACHINE}\n[[spring]]\nname = \"k\"\nfrom = \"trough\"\nto = \"ground\"\n\
+         from_point_m = [0.0, 0.0]\nto_point_m = [0.0, 0.0]\n\
+         geometry = {{ kind = \"fixed_direction\", direction_angle_rad = 1.5707963267948966 }}\n\
+         stiffness_n_per_m = {stiffness:e}\n"
+    );
+    MachineDescription::from_toml_str(&text, "advice").unwrap()
+}
+
+#[test]
+fn the_machines_own_step_resolves_its_fastest_mode_and_the_top_speed() {
+    let r = Registry::standard();
+    // 100 kg on 1e6 N/m: 100 rad/s, the only elastic mode (the free body's others are rigid).
+    let d = on_a_spring(1e6);
+    let a = advise_scheme(&d, r);
+    assert_eq!(a.scheme, format!("rk4:step_s={:e}", machine_step_s(100.0)));
+    assert!(a.reason.contains("100.0 rad/s"), "{}", a.reason);
+    // A stiffer spring shortens it by the square root.
+    let stiff = advise_scheme(&on_a_spring(1e8), r);
+    assert_eq!(
+        stiff.scheme,
+        format!("rk4:step_s={:e}", machine_step_s(1000.0))
+    );
+    // A sweep above the mode: its top speed sets the step; below it, the mode does.
+    let high = advise_scheme_up_to(&d, r, Some(400.0));
+    assert_eq!(
+        high.scheme,
+        format!("rk4:step_s={:e}", machine_step_s(400.0))
+    );
+    assert_eq!(advise_scheme_up_to(&d, r, Some(50.0)).scheme, a.scheme);
+    // An added mass keeps the conservative step, whatever the machine's modes.
+    let mut loaded = d.clone();
+    loaded.feeds.push(vibrodyn_description::FeedDescription {
+        model: "added_mass".into(),
+        name: "m".into(),
+        host: "trough".into(),
+        mass_kg: 5.0,
+        parameters: Default::default(),
+    });
+    assert_eq!(advise_scheme(&loaded, r).scheme, MACHINE_SCHEME);
+}
+
+#[test]
+fn the_machines_own_step_is_the_rule_rounded_down_to_two_digits() {
+    for w in [1.0, 100.0, 170.8, 333.3, 1e4] {
+        let h = machine_step_s(w);
+        let rule = MACHINE_STEP_RAD / w;
+        assert!(h <= rule && h > 0.9 * rule, "{w}: {h} against {rule}");
+        let text = format!("{h:e}");
+        let digits = text.split('e').next().unwrap().replace(['.', '-'], "");
+        assert!(digits.len() <= 2, "{w}: {text}");
+    }
+    assert_eq!(machine_step_s(170.8), 1.4e-3);
 }

@@ -32,11 +32,25 @@ fn run(model: &str, extra: &[&str]) -> (String, String) {
     (stderr, value["scheme"].as_str().unwrap().to_string())
 }
 
+/// The machine's own RK4 step for `w_rad_s`, as the scheme's text.
+fn machine_scheme(w_rad_s: f64) -> String {
+    format!("rk4:step_s={:e}", vibrodyn_build::machine_step_s(w_rad_s))
+}
+
 #[test]
 fn the_advised_scheme_is_the_default_and_is_said() {
+    let path = example("fig5/feeder_no_feed.toml");
+    let description = vibrodyn_description::MachineDescription::from_path(&path).unwrap();
+    let machine = vibrodyn_build::CompiledMachine::compile(&description, &path).unwrap();
+    let mode = machine.fastest_natural_frequency_rad_s().unwrap();
+    let supply = machine.excitation_top_rad_s().unwrap();
+    assert!(mode > supply, "{mode} {supply}");
     let (stderr, scheme) = run("fig5/feeder_no_feed.toml", &[]);
-    assert_eq!(scheme, vibrodyn_build::MACHINE_SCHEME);
+    assert_eq!(scheme, machine_scheme(mode));
     assert!(stderr.contains(&format!("scheme: {scheme} (")), "{stderr}");
+    // A supply above the fastest mode sets the step.
+    let (_, scheme) = run("fig5/feeder_no_feed.toml", &["--synchronous-speed", "400"]);
+    assert_eq!(scheme, machine_scheme(400.0));
     let (stderr, scheme) = run("feeder_frahm.toml", &[]);
     assert_eq!(scheme, "rk4:step_s=1.25e-5");
     assert!(stderr.contains("feed `feed`: layered columns"), "{stderr}");

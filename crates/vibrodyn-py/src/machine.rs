@@ -70,10 +70,18 @@ impl Machine {
     }
 
     /// `scheme`, or the scheme advised for this machine's feeds (the command line's default:
-    /// `vibrodyn_build::advise_scheme`).
-    fn scheme_or_advised(&self, scheme: Option<&str>) -> String {
+    /// `vibrodyn_build::advise_scheme_up_to`, the machine's own step resolving `top_speed_rad_s`,
+    /// the highest supply speed of the call).
+    fn scheme_or_advised(&self, scheme: Option<&str>, top_speed_rad_s: Option<f64>) -> String {
         scheme.map_or_else(
-            || vibrodyn_build::advise_scheme(&self.machine, &self.registry()).scheme,
+            || {
+                vibrodyn_build::advise_scheme_up_to(
+                    &self.machine,
+                    &self.registry(),
+                    top_speed_rad_s,
+                )
+                .scheme
+            },
             str::to_string,
         )
     }
@@ -286,7 +294,7 @@ impl Machine {
         K_linear: bool,
         plain_settling: bool,
     ) -> PyResult<Bound<'py, PyTuple>> {
-        let scheme = self.scheme_or_advised(scheme);
+        let scheme = self.scheme_or_advised(scheme, synchronous_speed);
         let mut s = steady_args(
             synchronous_speed,
             feed_mass,
@@ -402,7 +410,7 @@ impl Machine {
         threads: Option<usize>,
         progress: Option<Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyTuple>> {
-        let scheme = self.scheme_or_advised(scheme);
+        let scheme = self.scheme_or_advised(scheme, omega.iter().copied().reduce(f64::max));
         let mut s = steady_args(
             None,
             None,
@@ -514,7 +522,7 @@ impl Machine {
         tolerance: f64,
         progress: Option<Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyTuple>> {
-        let scheme = self.scheme_or_advised(scheme);
+        let scheme = self.scheme_or_advised(scheme, Some(bracket.0.max(bracket.1)));
         let mut s = steady_args(
             None,
             feed_mass,

@@ -10,7 +10,7 @@ use vibrodyn_description::MachineDescription;
 pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let model = args.model.load()?;
     let machine = &model.machine;
-    let options = steady_options(&args.steady, machine)?;
+    let options = steady_options(&args.steady, machine, args.synchronous_speed)?;
     let origin = model.origin.clone();
     check_knobs(
         machine,

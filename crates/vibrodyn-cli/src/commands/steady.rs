@@ -23,10 +23,13 @@ fn check_value(flag: &'static str, x: f64, zero_ok: bool) -> Result<(), CliError
 }
 
 /// The steady-state options of `args` for `machine`, checked; without `--scheme`, the scheme
-/// advised for the machine's feeds ([`vibrodyn_build::advise_scheme`]), said on standard error.
+/// advised for the machine's feeds ([`vibrodyn_build::advise_scheme_up_to`], its own step
+/// resolving `top_speed_rad_s`, the highest supply speed the command runs at), said on standard
+/// error.
 pub(crate) fn steady_options(
     args: &SteadyArgs,
     machine: &MachineDescription,
+    top_speed_rad_s: Option<f64>,
 ) -> Result<SteadyStateOptions, CliError> {
     check_value("max-time", args.max_time, false)?;
     if !(args.min_time.is_finite() && args.min_time >= 0.0 && args.min_time <= args.max_time) {
@@ -49,8 +52,11 @@ pub(crate) fn steady_options(
     let text = match &args.scheme {
         Some(text) => text.clone(),
         None => {
-            let advice =
-                vibrodyn_build::advise_scheme(machine, vibrodyn_build::Registry::standard());
+            let advice = vibrodyn_build::advise_scheme_up_to(
+                machine,
+                vibrodyn_build::Registry::standard(),
+                top_speed_rad_s,
+            );
             crate::note!(
                 "scheme: {} ({}; --scheme to choose another)",
                 advice.scheme,

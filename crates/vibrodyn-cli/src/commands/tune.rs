@@ -16,7 +16,8 @@ pub fn run(args: &TuneArgs) -> Result<(), CliError> {
     }
     let model = args.model.load()?;
     let machine = &model.machine;
-    let options = steady_options(&args.steady, machine)?;
+    let top = args.bracket.0.max(args.bracket.1);
+    let options = steady_options(&args.steady, machine, Some(top))?;
     let origin = model.origin.clone();
     check_knobs(
         machine,

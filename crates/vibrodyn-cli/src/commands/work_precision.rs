@@ -26,21 +26,13 @@ fn fastest_period(machine: &CompiledMachine) -> Option<f64> {
     if let Some(p) = machine.system().fastest_period() {
         return Some(p);
     }
-    let linear = machine.linearize().ok()?.linearization.linear;
-    let w = linear
-        .natural_frequencies_rad_s()?
-        .into_iter()
-        .fold(0.0, f64::max);
-    (w > 0.0).then(|| 2.0 * std::f64::consts::PI / w)
+    let w = machine.fastest_natural_frequency_rad_s()?;
+    Some(2.0 * std::f64::consts::PI / w)
 }
 
 /// The excitation period of the machine, if it has an excitation frequency.
 fn excitation_period(machine: &CompiledMachine) -> Option<f64> {
-    use vibrodyn_description::ExcitationFrequencyDescription;
-    let w = match &machine.description().machine.excitation_frequency {
-        Some(ExcitationFrequencyDescription::Fixed { omega_rad_s }) => Some(*omega_rad_s),
-        _ => machine.supply_rad_s(),
-    }?;
+    let w = machine.excitation_top_rad_s()?;
     Some(2.0 * std::f64::consts::PI / w)
 }
 

@@ -162,7 +162,8 @@ fn open_or_resume(
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let model = args.model.load()?;
     let machine = &model.machine;
-    let options = steady_options(&args.steady, machine)?;
+    let top = args.omega.0.iter().copied().reduce(f64::max);
+    let options = steady_options(&args.steady, machine, top)?;
     let origin = model.origin.clone();
     let varied: Vec<Varied> = args
         .vary
