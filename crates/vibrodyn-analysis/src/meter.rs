@@ -124,6 +124,48 @@ struct Window {
     largest_interval: f64,
 }
 
+/// Adds the trapezoid between the samples `(ta, a)` and `(tb, b)` (force x, y and body position
+/// x, y) to `periods`, the integrals and durations of the excitation periods of `period` s from
+/// `t0`, split at each period boundary it crosses, where the signals are interpolated linearly:
+/// so each period's mean spans that period exactly, and a sampling interval that does not divide
+/// the period leaves no spread between the period means (which the slow-motion measure would
+/// read as a slow motion). Times before the first period count to it, after the last to the last.
+fn add_to_periods(
+    periods: &mut [([f64; 4], f64)],
+    t0: f64,
+    period: f64,
+    (ta, a): (f64, [f64; 4]),
+    (tb, b): (f64, [f64; 4]),
+) {
+    let Some(last) = periods.len().checked_sub(1) else {
+        return;
+    };
+    let mut k = (((ta - t0) / period).floor().max(0.0) as usize).min(last);
+    let at = |t: f64| -> [f64; 4] {
+        let u = if tb > ta { (t - ta) / (tb - ta) } else { 1.0 };
+        std::array::from_fn(|i| a[i] + u * (b[i] - a[i]))
+    };
+    let (mut start, mut x0) = (ta, a);
+    loop {
+        let boundary = t0 + (k + 1) as f64 * period;
+        let (end, x1) = if k < last && boundary < tb {
+            (boundary, at(boundary))
+        } else {
+            (tb, b)
+        };
+        let bin = &mut periods[k];
+        let dt = end - start;
+        for i in 0..4 {
+            bin.0[i] += 0.5 * dt * (x0[i] + x1[i]);
+        }
+        bin.1 += dt;
+        if end >= tb {
+            return;
+        }
+        (start, x0, k) = (end, x1, k + 1);
+    }
+}
+
 /// A flight shorter than this fraction of the excitation period is a bounce of a landing, not a
 /// flight: its end is not counted as an impact.
 const MIN_FLIGHT_FRACTION: f64 = 0.1;
@@ -215,19 +257,14 @@ impl<'m> WindowMeter<'m> {
                 if let Some(&(tp, fp)) = w.force_samples.last() {
                     let dt = t - tp;
                     w.largest_interval = w.largest_interval.max(dt);
-                    let k = (((0.5 * (t + tp) - w.t0) / w.period).floor().max(0.0) as usize)
-                        .min(w.periods.len() - 1);
-                    let f = p.ground_force_n;
-                    let (r, rp) = (p.body.position_m, w.last_position);
-                    let bin = &mut w.periods[k];
-                    for (i, (now, before)) in
-                        [(f[0], fp[0]), (f[1], fp[1]), (r[0], rp[0]), (r[1], rp[1])]
-                            .into_iter()
-                            .enumerate()
-                    {
-                        bin.0[i] += 0.5 * dt * (now + before);
-                    }
-                    bin.1 += dt;
+                    let (f, r, rp) = (p.ground_force_n, p.body.position_m, w.last_position);
+                    add_to_periods(
+                        &mut w.periods,
+                        w.t0,
+                        w.period,
+                        (tp, [fp[0], fp[1], rp[0], rp[1]]),
+                        (t, [f[0], f[1], r[0], r[1]]),
+                    );
                 }
                 w.last_position = p.body.position_m;
                 w.force_samples.push((t, p.ground_force_n));
@@ -366,4 +403,48 @@ pub fn impact_phase(impacts_s: &[f64], omega_rad_s: f64, y: Complex64) -> Option
         .map(|ti| (omega_rad_s * ti + y.arg()).rem_euclid(2.0 * PI))
         .fold((0.0, 0.0), |(a, b), p| (a + p.cos(), b + p.sin()));
     Some(sy.atan2(sx).rem_euclid(2.0 * PI))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::add_to_periods;
+    use std::f64::consts::PI;
+
+    /// The period means of `x(t)` sampled every `dt` over `n` periods of 1 s from t = 0.3 s.
+    fn period_means(x: impl Fn(f64) -> f64, dt: f64, n: usize) -> Vec<f64> {
+        let mut periods = vec![([0.0; 4], 0.0); n];
+        let sample = |t: f64| (t, [x(t), 0.0, 0.0, 0.0]);
+        let end = 0.3 + n as f64;
+        let mut ta = 0.3;
+        while ta < end {
+            let tb = (ta + dt).min(end);
+            add_to_periods(&mut periods, 0.3, 1.0, sample(ta), sample(tb));
+            ta = tb;
+        }
+        periods.iter().map(|(f, d)| f[0] / d).collect()
+    }
+
+    #[test]
+    fn period_means_of_a_sinusoid_do_not_depend_on_where_the_samples_fall() {
+        // 7.3 samples per period: the boundaries fall at a different place in every period.
+        let dt = 1.0 / 7.3;
+        let means = period_means(|t| 1.0 + (2.0 * PI * t).sin(), dt, 5);
+        let spread = means.iter().fold(0.0f64, |m, x| m.max((x - 1.0).abs()));
+        // The trapezoidal rule with linear interpolation at the boundaries errs by O(dt^2) of the
+        // amplitude; the means lie within it, far from the O(dt) of whole intervals.
+        assert!(spread < (2.0 * PI * dt).powi(2) / 12.0, "{means:?}");
+        assert!(spread < 0.1 * dt, "{means:?}");
+    }
+
+    #[test]
+    fn an_interval_longer_than_a_period_is_split_over_every_period_it_covers() {
+        let mut periods = vec![([0.0; 4], 0.0); 4];
+        // A constant 2 from t = 0.5 to 3.25 over periods of 1 s from t = 0.
+        add_to_periods(&mut periods, 0.0, 1.0, (0.5, [2.0; 4]), (3.25, [2.0; 4]));
+        let durations: Vec<f64> = periods.iter().map(|p| p.1).collect();
+        assert_eq!(durations, [0.5, 1.0, 1.0, 0.25]);
+        for (f, d) in &periods {
+            assert!((f[3] - 2.0 * d).abs() < 1e-12);
+        }
+    }
 }

@@ -1,8 +1,8 @@
 //! The machine's own scheme (what the command line runs a machine with no feed of dynamics of
 //! its own with, `vibrodyn_build::advise_scheme_up_to`) is converged in the steady state: the
 //! paper's feeder without feed, at three supply speeds across the trough's resonance and the
-//! larger throw, and with 800 kg as an added mass (which keeps `MACHINE_SCHEME`), settle to the
-//! foundation force of RK4 at an eighth of the advised step.
+//! larger throw, and with 800 kg as an added mass, settle to the foundation force of RK4 at an
+//! eighth of the advised step.
 
 use vibrodyn_analysis::{steady_state, SteadyStateOptions};
 use vibrodyn_build::{advise_scheme_up_to, CompiledMachine, Registry, MACHINE_SCHEME};
@@ -73,5 +73,5 @@ fn the_machine_scheme_settles_to_the_converged_force() {
         mass_kg: 800.0,
         parameters: Default::default(),
     });
-    assert_eq!(check(&loaded, &path, 104.0, 2.2), MACHINE_SCHEME);
+    assert_ne!(check(&loaded, &path, 104.0, 2.2), MACHINE_SCHEME);
 }

@@ -14,14 +14,13 @@ use vibrodyn_description::MachineDescription;
 use vibrodyn_integrate::Scheme;
 
 /// The scheme of a machine whose time scales cannot be found (it does not compile or
-/// linearize, or has neither an elastic mode nor an excitation frequency), and of feeds that
-/// must not take the machine's longer step (the added mass): RK4 at 1e-4 s.
+/// linearize, or has neither an elastic mode nor an excitation frequency): RK4 at 1e-4 s.
 pub const MACHINE_SCHEME: &str = "rk4:step_s=1e-4";
 
-/// `h w_top` of the machine's own RK4 step (see the module's documentation): at 0.25 the
-/// settled foundation force of the paper's feeder without feed is within 3.1e-4 of RK4 at
-/// 1.25e-5 s at 90, 104 and 125 rad/s and K = 1.4 and 2.2, and RK4's stability limit (2.78) is
-/// 11 times away.
+/// `h w_top` of the machine's own RK4 step (see the module's documentation): at 0.25 (1.4e-3 s
+/// on the paper's feeder) the settled foundation force of the feeder without feed is within
+/// 2.2e-4 of RK4 at 1.25e-5 s at 90, 104 and 125 rad/s and K = 1.4 and 2.2, the error falling
+/// with the fourth power of the step, and RK4's stability limit (2.78) is 11 times away.
 pub const MACHINE_STEP_RAD: f64 = 0.25;
 
 /// The machine's own RK4 step for the time scale `w_top_rad_s` (rad/s), s:

@@ -48,7 +48,7 @@ fn advice(feeds: &[&str], registry: &Registry) -> (String, String) {
 }
 
 #[test]
-fn a_machine_of_unknown_time_scales_and_an_added_mass_keep_the_conservative_step() {
+fn a_machine_of_unknown_time_scales_keeps_the_conservative_step_with_or_without_rigid_feeds() {
     let r = Registry::standard();
     assert_eq!(advice(&[], r).0, MACHINE_SCHEME);
     let added =
@@ -129,7 +129,7 @@ fn the_machines_own_step_resolves_its_fastest_mode_and_the_top_speed() {
         format!("rk4:step_s={:e}", machine_step_s(400.0))
     );
     assert_eq!(advise_scheme_up_to(&d, r, Some(50.0)).scheme, a.scheme);
-    // An added mass keeps the conservative step, whatever the machine's modes.
+    // An added mass is part of the machine: 105 kg on the spring.
     let mut loaded = d.clone();
     loaded.feeds.push(vibrodyn_description::FeedDescription {
         model: "added_mass".into(),
@@ -138,7 +138,11 @@ fn the_machines_own_step_resolves_its_fastest_mode_and_the_top_speed() {
         mass_kg: 5.0,
         parameters: Default::default(),
     });
-    assert_eq!(advise_scheme(&loaded, r).scheme, MACHINE_SCHEME);
+    let w = (1e6f64 / 105.0).sqrt();
+    assert_eq!(
+        advise_scheme(&loaded, r).scheme,
+        format!("rk4:step_s={:e}", machine_step_s(w))
+    );
 }
 
 #[test]

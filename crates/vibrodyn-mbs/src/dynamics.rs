@@ -80,31 +80,25 @@ impl Dynamics {
         }
     }
 
-    /// `M = sum_b m_b (J_x^T J_x + J_y^T J_y) + I_b J_th^T J_th`, visiting only the pairs of
-    /// coordinates in each body's support ([`Kinematics::support`]): the lower triangle, then
-    /// mirrored.
+    /// `M = sum_b m_b (J_x^T J_x + J_y^T J_y) + I_b J_th^T J_th` into `self.mass`, both
+    /// triangles.
     fn assemble_mass(&mut self, model: &Model) {
+        lower_mass(model, &self.kin, &mut self.mass);
         let n = model.dof();
-        let m = self.mass.as_mut_slice(); // column-major, n x n
-        m.iter_mut().for_each(|x| *x = 0.0);
-        for (index, (b, k)) in model.bodies.iter().zip(&self.kin.bodies).enumerate() {
-            let support = self.kin.support(index);
-            let (jx, jy, jth) = (&k.jx[..n], &k.jy[..n], &k.jth[..n]);
-            let (mass, inertia) = (b.mass_kg, b.inertia_kg_m2);
-            for (a, &j) in support.iter().enumerate() {
-                let (xj, yj, tj) = (mass * jx[j], mass * jy[j], inertia * jth[j]);
-                // Lower triangle of column j (rows i >= j; the support is ascending).
-                let col = &mut m[j * n..(j + 1) * n];
-                for &i in &support[a..] {
-                    col[i] += xj * jx[i] + yj * jy[i] + tj * jth[i];
-                }
-            }
-        }
+        let m = self.mass.as_mut_slice();
         for j in 0..n {
             for i in j + 1..n {
                 m[i * n + j] = m[j * n + i];
             }
         }
+    }
+
+    /// Factors the mass matrix of the last kinematics update into `self.factor` (its lower
+    /// triangle, the only one the factorisation reads, assembled in place); false if it is not
+    /// positive definite.
+    fn factor_mass(&mut self, model: &Model) -> bool {
+        lower_mass(model, &self.kin, &mut self.factor);
+        cholesky_in_place(&mut self.factor)
     }
 
     /// The mass matrix at `(t, q, v)` (prescribed motions may depend on `t`).
@@ -165,9 +159,7 @@ impl Dynamics {
     ) -> Result<(), SimulationError> {
         let mut force = std::mem::take(&mut self.force);
         self.generalized_force(model, t, q, v, &mut force);
-        self.assemble_mass(model);
-        self.factor.copy_from(&self.mass);
-        let ok = cholesky_in_place(&mut self.factor);
+        let ok = self.factor_mass(model);
         a.copy_from_slice(&force);
         self.force = force;
         if !ok {
@@ -186,9 +178,7 @@ impl Dynamics {
         t: f64,
         rhs: &mut [f64],
     ) -> Result<(), SimulationError> {
-        self.assemble_mass(model);
-        self.factor.copy_from(&self.mass);
-        if !cholesky_in_place(&mut self.factor) {
+        if !self.factor_mass(model) {
             return Err(SimulationError::SingularMass { t_s: t });
         }
         cholesky_solve(&self.factor, rhs);
@@ -247,6 +237,30 @@ impl Dynamics {
                 .for_each(|el| add(el.as_ref())),
         }
         f
+    }
+}
+
+/// The lower triangle of `M = sum_b m_b (J_x^T J_x + J_y^T J_y) + I_b J_th^T J_th` at the
+/// kinematics `kin` into `out` (the strict upper triangle is left as it was), visiting only the
+/// pairs of coordinates in each body's support ([`Kinematics::support`]).
+fn lower_mass(model: &Model, kin: &Kinematics, out: &mut DMatrix<f64>) {
+    let n = model.dof();
+    let m = out.as_mut_slice(); // column-major, n x n
+    for j in 0..n {
+        m[j * n + j..(j + 1) * n].iter_mut().for_each(|x| *x = 0.0);
+    }
+    for (index, (b, k)) in model.bodies.iter().zip(&kin.bodies).enumerate() {
+        let support = kin.support(index);
+        let (jx, jy, jth) = (&k.jx[..n], &k.jy[..n], &k.jth[..n]);
+        let (mass, inertia) = (b.mass_kg, b.inertia_kg_m2);
+        for (a, &j) in support.iter().enumerate() {
+            let (xj, yj, tj) = (mass * jx[j], mass * jy[j], inertia * jth[j]);
+            // Lower triangle of column j (rows i >= j; the support is ascending).
+            let col = &mut m[j * n..(j + 1) * n];
+            for &i in &support[a..] {
+                col[i] += xj * jx[i] + yj * jy[i] + tj * jth[i];
+            }
+        }
     }
 }
 

@@ -170,7 +170,12 @@ impl Kinematics {
             let al_c = parent.alpha_bias + ddpsi;
             let ap_u = [joint.parent_point[0] + u[0], joint.parent_point[1] + u[1]];
             let (sp, cp) = (parent.sin_theta, parent.cos_theta);
-            let (sc, cc) = th_c.sin_cos();
+            // A joint that turns nothing keeps its parent's angle, and its sine and cosine.
+            let (sc, cc) = if joint.rotation.is_none() && joint.angle_offset == 0.0 {
+                (sp, cp)
+            } else {
+                th_c.sin_cos()
+            };
             let w1 = rotate_sc(sp, cp, ap_u);
             let w2 = rotate_sc(sc, cc, joint.child_point);
             let rdu = rotate_sc(sp, cp, du);

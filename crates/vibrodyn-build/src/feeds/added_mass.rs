@@ -49,15 +49,9 @@ impl FeedBuilder for AddedMass {
         }))
     }
 
-    /// [`crate::MACHINE_SCHEME`], not the machine's longer own step: the feed slides freely
-    /// along the surface, a mode of zero frequency in which the step's error builds up as drift
-    /// (on the paper's feeder with 800 kg at 104 rad/s and K = 2.2, RK4 at 1e-3 s settles only
-    /// as the mean of an irregular motion, 0.08 % off, and drifts off the trough without the
-    /// settling damper; at 7e-4 s and below it settles periodic to RK4 at 1.25e-5 s).
+    /// None: the feed is a rigid part of the machine, whose own scheme stands (its
+    /// linearization, which sets the machine's step, carries the feed as added mass).
     fn advised_scheme(&self, _feed: &FeedDescription) -> Option<SchemeAdvice> {
-        Some(SchemeAdvice {
-            scheme: crate::MACHINE_SCHEME.into(),
-            reason: "added mass: the free slide along the surface drifts at longer steps".into(),
-        })
+        None
     }
 }
