@@ -388,17 +388,29 @@ impl CompiledMachine {
     }
 
     /// The highest excitation frequency the machine starts with, rad/s: its fixed excitation
-    /// frequency, else the fastest of its motors' supplies (None without either).
+    /// frequency, else the fastest of its motors' supplies and its rotors' prescribed speeds
+    /// (None without any).
     pub fn excitation_top_rad_s(&self) -> Option<f64> {
-        use vibrodyn_description::ExcitationFrequencyDescription;
+        use vibrodyn_description::{CoordinateSource, ExcitationFrequencyDescription};
         if let Some(ExcitationFrequencyDescription::Fixed { omega_rad_s }) =
             &self.description().machine.excitation_frequency
         {
             return Some(*omega_rad_s);
         }
-        self.motors
+        let supplies = self
+            .motors
             .iter()
-            .map(|m| self.controls[m.control].value(0.0))
+            .map(|m| self.controls[m.control].value(0.0));
+        let prescribed = self
+            .description()
+            .rotors
+            .iter()
+            .filter_map(|r| match r.coordinate {
+                CoordinateSource::PrescribedRate { rate, .. } => Some(rate.abs()),
+                _ => None,
+            });
+        supplies
+            .chain(prescribed)
             .filter(|w| w.is_finite())
             .reduce(f64::max)
     }

@@ -129,6 +129,22 @@ fn the_machines_own_step_resolves_its_fastest_mode_and_the_top_speed() {
         format!("rk4:step_s={:e}", machine_step_s(400.0))
     );
     assert_eq!(advise_scheme_up_to(&d, r, Some(50.0)).scheme, a.scheme);
+    // A rotor turned at a prescribed 400 rad/s beside a motor-driven one at 100 rad/s is an
+    // excitation the step resolves.
+    let rotors = "[[rotor]]\nname = \"m\"\nbody = \"trough\"\nat_m = [0.0, 0.0]\nmass_kg = 1.0\n\
+                  eccentricity_m = 0.01\n\n[[motor]]\nname = \"motor\"\nrotor = \"m\"\n\
+                  stall_torque_n_m = 100.0\nsynchronous_speed_rad_s = 100.0\n\
+                  stall_speed_rad_s = 80.0\n\n[[rotor]]\nname = \"r\"\nbody = \"trough\"\n\
+                  at_m = [0.0, 0.0]\nmass_kg = 1.0\neccentricity_m = 0.01\n\
+                  coordinate = { kind = \"prescribed_rate\", rate = -400.0 }\n";
+    let mut driven = d.clone();
+    let parts = MachineDescription::from_toml_str(&format!("{MACHINE}{rotors}"), "r").unwrap();
+    driven.rotors = parts.rotors;
+    driven.motors = parts.motors;
+    assert_eq!(
+        advise_scheme(&driven, r).scheme,
+        format!("rk4:step_s={:e}", machine_step_s(400.0))
+    );
     // An added mass is part of the machine: 105 kg on the spring.
     let mut loaded = d.clone();
     loaded.feeds.push(vibrodyn_description::FeedDescription {
