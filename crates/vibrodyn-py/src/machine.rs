@@ -333,8 +333,9 @@ impl Machine {
     }
 
     /// A plain time run from the linear start (or rest) for `t_end` s, its history every
-    /// `history_every` steps: `(columns, metadata)` with the columns of `vibrodyn run --history`.
-    #[pyo3(signature = (t_end, *, history_every=10, scheme="rk4:step_s=2.5e-5",
+    /// `history_every` steps: `(columns, metadata)` with the columns of `vibrodyn run --history`;
+    /// without `scheme`, the scheme advised for the machine's feeds.
+    #[pyo3(signature = (t_end, *, history_every=10, scheme=None,
         synchronous_speed=None, feed_mass=None, K=None, eccentricity=None, progress=None))]
     #[allow(clippy::too_many_arguments, non_snake_case)]
     fn run<'py>(
@@ -342,7 +343,7 @@ impl Machine {
         py: Python<'py>,
         t_end: f64,
         history_every: usize,
-        scheme: &str,
+        scheme: Option<&str>,
         synchronous_speed: Option<f64>,
         feed_mass: Option<f64>,
         K: Option<f64>,
@@ -350,6 +351,7 @@ impl Machine {
         progress: Option<Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyTuple>> {
         check_positive("t_end", t_end)?;
+        let scheme = self.scheme_or_advised(scheme, synchronous_speed);
         let scheme_value: vibrodyn_integrate::Scheme = scheme
             .parse()
             .map_err(|e| errors::argument("scheme", format!("`{scheme}`: {e}")))?;

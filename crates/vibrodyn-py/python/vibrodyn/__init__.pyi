@@ -54,7 +54,7 @@ class Machine:
         t_end: float,
         *,
         history_every: int = ...,
-        scheme: str = ...,
+        scheme: Optional[str] = ...,
         synchronous_speed: Optional[float] = ...,
         feed_mass: Optional[float] = ...,
         K: Optional[float] = ...,
