@@ -1,6 +1,8 @@
 //! The rapier bed as a feed model: no coordinates in the machine's state; rapier steps in its own
 //! time, once the machine has advanced by rapier's time step (at the first accepted step at or
-//! past each multiple of it).
+//! past each multiple of it). A measuring copy of a run follows the run's feed
+//! ([`FeedModel::follow`]): it takes over the last step's load and the bed's energy and centre of
+//! mass instead of stepping a world of its own.
 
 use vibrodyn_feed::{CoordinateKind, FeedModel, FeedPower, HostLoad, HostState};
 
@@ -17,6 +19,27 @@ pub struct RapierBedFeed {
     load: StepLoad,
     /// Time of the last rapier step (or of the placement), s.
     last_step_t: f64,
+    /// What the bed's world was after the last rapier step (or the placement).
+    after_step: WorldSummary,
+    /// True once this feed follows a leader's ([`FeedModel::follow`]): it has no world of its
+    /// own and reports the leader's last step.
+    following: bool,
+}
+
+/// The measures of a world that a following copy needs: its energy and centre of mass.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct WorldSummary {
+    energy_j: f64,
+    centre_of_mass_m: [f64; 2],
+}
+
+impl WorldSummary {
+    fn of(world: &RapierWorld) -> Self {
+        WorldSummary {
+            energy_j: world.energy_j(),
+            centre_of_mass_m: world.centre_of_mass_m(),
+        }
+    }
 }
 
 impl RapierBedFeed {
@@ -28,6 +51,8 @@ impl RapierBedFeed {
             world: None,
             load: StepLoad::default(),
             last_step_t: 0.0,
+            after_step: WorldSummary::default(),
+            following: false,
         }
     }
 
@@ -36,7 +61,8 @@ impl RapierBedFeed {
         &self.bed
     }
 
-    /// The world, once placed on the host (by the first evaluation).
+    /// The world, once placed on the host (by the first evaluation); None for a feed that
+    /// follows another's ([`FeedModel::follow`]).
     pub fn world(&self) -> Option<&RapierWorld> {
         self.world.as_ref()
     }
@@ -55,6 +81,7 @@ impl RapierBedFeed {
             dissipation_w: 0.0,
         };
         self.last_step_t = t;
+        self.after_step = WorldSummary::of(&world);
         self.world = Some(world);
     }
 
@@ -111,7 +138,7 @@ impl FeedModel for RapierBedFeed {
         _v: &[f64],
         _a: &mut [f64],
     ) -> HostLoad {
-        if self.world.is_none() {
+        if self.world.is_none() && !self.following {
             self.place(t, host);
         }
         self.host_load()
@@ -126,7 +153,38 @@ impl FeedModel for RapierBedFeed {
         }
     }
 
+    /// Takes over a rapier bed's last step (its load, time, energy and centre of mass) and
+    /// drops this feed's own world: a measuring copy then reports exactly what the run's bed
+    /// would, without stepping rapier a second time. False for another model, another bed size or
+    /// a leader not yet placed on its host.
+    fn follow(&mut self, leader: &dyn FeedModel) -> bool {
+        let Some(leader) = leader
+            .as_any()
+            .and_then(|a| a.downcast_ref::<RapierBedFeed>())
+        else {
+            return false;
+        };
+        if leader.bed.len() != self.bed.len() || leader.following || leader.world.is_none() {
+            return false;
+        }
+        self.load = leader.load;
+        self.last_step_t = leader.last_step_t;
+        self.after_step = leader.after_step;
+        self.world = None;
+        self.following = true;
+        true
+    }
+
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        Some(self)
+    }
+
+    /// Steps rapier once for every whole rapier step the machine has passed (nothing for a
+    /// feed that follows another's: [`FeedModel::follow`] brought its state).
     fn accept_step(&mut self, t: f64, host: &HostState, _q: &[f64], _v: &[f64]) {
+        if self.following {
+            return;
+        }
         if self.world.is_none() {
             self.place(t, host);
             return;
@@ -134,16 +192,22 @@ impl FeedModel for RapierBedFeed {
         // One rapier step per whole step of its own that the machine has passed (none while a
         // machine step is shorter than rapier's; several when it is longer).
         let dt = self.bed.spec.time_step_s;
+        let Some(world) = self.world.as_mut() else {
+            return;
+        };
+        let mut stepped = false;
         while t - self.last_step_t >= dt * (1.0 - 1e-6) {
-            if let Some(world) = self.world.as_mut() {
-                self.load = world.step(host);
-            }
+            self.load = world.step(host);
             self.last_step_t += dt;
+            stepped = true;
+        }
+        if stepped {
+            self.after_step = WorldSummary::of(world);
         }
     }
 
     fn energy(&self, _gravity_m_per_s2: [f64; 2], _q: &[f64], _v: &[f64]) -> f64 {
-        self.world.as_ref().map_or(0.0, RapierWorld::energy_j)
+        self.after_step.energy_j
     }
 
     fn mass_kg(&self) -> f64 {
@@ -151,6 +215,6 @@ impl FeedModel for RapierBedFeed {
     }
 
     fn centre_of_mass(&self, _q: &[f64]) -> Option<[f64; 2]> {
-        self.world.as_ref().map(RapierWorld::centre_of_mass_m)
+        (self.world.is_some() || self.following).then_some(self.after_step.centre_of_mass_m)
     }
 }

@@ -240,6 +240,14 @@ impl RapierWorld {
         )
     }
 
+    /// World position, velocity and angular velocity of ball `k` (no angle: that takes an
+    /// arctangent).
+    fn ball_motion(&self, k: usize) -> ([f64; 2], [f64; 2], f64) {
+        let b = &self.bodies[self.balls[k]];
+        let (t, v) = (b.translation(), b.linvel());
+        ([t.x, t.y], [v.x, v.y], b.angvel())
+    }
+
     /// Total mass, kg.
     pub fn mass_kg(&self) -> f64 {
         self.mass_kg.iter().sum()
@@ -249,7 +257,7 @@ impl RapierWorld {
     fn momenta(&self, c: [f64; 2]) -> ([f64; 2], f64) {
         let (mut p, mut l) = ([0.0; 2], 0.0);
         for k in 0..self.balls.len() {
-            let (r, v, _, w) = self.ball(k);
+            let (r, v, w) = self.ball_motion(k);
             let m = self.mass_kg[k];
             p[0] += m * v[0];
             p[1] += m * v[1];
@@ -263,7 +271,7 @@ impl RapierWorld {
         let g = self.gravity_m_per_s2;
         (0..self.balls.len())
             .map(|k| {
-                let (r, v, _, w) = self.ball(k);
+                let (r, v, w) = self.ball_motion(k);
                 let u = self.unwrap_m[k];
                 let m = self.mass_kg[k];
                 0.5 * m * (v[0] * v[0] + v[1] * v[1]) + 0.5 * self.inertia_kg_m2[k] * w * w
@@ -276,7 +284,7 @@ impl RapierWorld {
     pub fn centre_of_mass_m(&self) -> [f64; 2] {
         let mut c = [0.0; 2];
         for k in 0..self.balls.len() {
-            let (r, _, _, _) = self.ball(k);
+            let (r, _, _) = self.ball_motion(k);
             let (u, m) = (self.unwrap_m[k], self.mass_kg[k]);
             c[0] += m * (r[0] + u[0]);
             c[1] += m * (r[1] + u[1]);
@@ -290,7 +298,7 @@ impl RapierWorld {
         let g = self.gravity_m_per_s2;
         (0..self.balls.len())
             .map(|k| {
-                let (r, _, _, _) = self.ball(k);
+                let (r, _, _) = self.ball_motion(k);
                 let m = self.mass_kg[k];
                 cross([r[0] - c[0], r[1] - c[1]], [m * g[0], m * g[1]])
             })
@@ -351,7 +359,7 @@ impl RapierWorld {
         };
         let (s, c) = host.angle_rad.sin_cos();
         for k in 0..self.balls.len() {
-            let (r, _, _, _) = self.ball(k);
+            let (r, _, _) = self.ball_motion(k);
             let d = [r[0] - host.position_m[0], r[1] - host.position_m[1]];
             let x_local = c * d[0] + s * d[1];
             let shift = if x_local >= x_min + period {

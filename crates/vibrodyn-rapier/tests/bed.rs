@@ -124,6 +124,49 @@ fn identical_runs_are_bitwise_equal() {
     assert_eq!(shaken(&mut a, 2000), shaken(&mut b, 2000));
 }
 
+/// A measuring copy that follows the run's feed (no world of its own) reports, at every accepted
+/// state, the load, energy and centre of mass of a copy that steps its own world, bit for bit.
+#[test]
+fn a_following_copy_reports_what_a_stepping_copy_does() {
+    let bed = RapierBed::fill_and_settle(&spec(40, TroughEnds::Periodic, 0.3)).unwrap();
+    let mut run = RapierBedFeed::new("feed", bed.clone());
+    let mut stepping = RapierBedFeed::new("feed", bed.clone());
+    let mut following = RapierBedFeed::new("feed", bed);
+    let (a, w, g) = (2e-3, 100.0, [0.0, -G]);
+    let measure = |feed: &mut RapierBedFeed, t: f64, host: &HostState| {
+        let load = feed.evaluate(t, host, g, &[], &[], &mut []);
+        let energy = feed.energy(g, &[], &[]);
+        let power = feed.power(host, &[], &[]).contact_w;
+        (load.force_n, load.torque_n_m, energy, power, feed.centre_of_mass(&[]))
+    };
+    // Half machine steps of rapier's 1e-4 s: rapier steps at every other accepted step.
+    for k in 0..=1200 {
+        let t = k as f64 * 5e-5;
+        let host = HostState {
+            position_m: [0.0, a * (w * t).sin()],
+            angle_rad: 0.0,
+            velocity_m_s: [0.0, a * w * (w * t).cos()],
+            angular_velocity_rad_s: 0.0,
+        };
+        run.evaluate(t, &host, g, &[], &[], &mut []);
+        if k > 0 {
+            assert!(following.follow(&run), "a placed leader of the same bed is followed");
+        }
+        run.accept_step(t, &host, &[], &[]);
+        let own = measure(&mut stepping, t, &host);
+        stepping.accept_step(t, &host, &[], &[]);
+        let followed = measure(&mut following, t, &host);
+        following.accept_step(t, &host, &[], &[]);
+        assert_eq!(own, followed, "at t = {t} s");
+    }
+    assert!(following.world().is_none(), "the follower dropped its world");
+    assert!(stepping.world().is_some());
+    // A follower cannot be followed, and a bed of another size is refused.
+    let other = RapierBed::fill_and_settle(&spec(20, TroughEnds::Periodic, 0.3)).unwrap();
+    assert!(!RapierBedFeed::new("feed", other.clone()).follow(&following));
+    assert!(!RapierBedFeed::new("feed", other).follow(&run));
+}
+
 /// Over whole periods of a vertical shake the mean load is the weight (the bed neither gains
 /// nor loses momentum on average), and the bed dissipates energy (positive mean power).
 #[test]
