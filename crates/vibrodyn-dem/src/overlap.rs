@@ -157,8 +157,9 @@ fn clip_in<const N: usize>(
 }
 
 /// The half-planes of the interior of the counter-clockwise polygon `v` moved by `shift`
-/// (written to `out`; returns their number).
-#[inline]
+/// (written to `out`; returns their number). The contacts use [`cutting_planes`]; this full set
+/// is their reference in the tests.
+#[cfg(test)]
 pub(crate) fn polygon_planes(v: &[[f64; 2]], shift: [f64; 2], out: &mut [HalfPlane]) -> usize {
     let n = v.len();
     for k in 0..n {
@@ -170,6 +171,35 @@ pub(crate) fn polygon_planes(v: &[[f64; 2]], shift: [f64; 2], out: &mut [HalfPla
         };
     }
     n
+}
+
+/// The half-planes of [`polygon_planes`] that can cut a polygon lying within `radius_m` of the
+/// origin, in the same order (returns their number). A plane whose line is farther than
+/// `radius_m` from the origin (with a margin of 1e-9 of it, far above rounding) holds every
+/// vertex of such a polygon, so [`clip`] would pass over it unchanged: leaving it out gives the
+/// same overlap to the bit, for less work.
+#[inline]
+pub(crate) fn cutting_planes(
+    v: &[[f64; 2]],
+    shift: [f64; 2],
+    radius_m: f64,
+    out: &mut [HalfPlane],
+) -> usize {
+    let r2 = radius_m * radius_m * (1.0 + 1e-9);
+    let n = v.len();
+    let mut kept = 0;
+    for k in 0..n {
+        let (a, b) = (v[k], v[if k + 1 == n { 0 } else { k + 1 }]);
+        let normal = [b[1] - a[1], a[0] - b[0]];
+        let d = normal[0] * (a[0] + shift[0]) + normal[1] * (a[1] + shift[1]);
+        // The line's distance from the origin is d / |normal|.
+        if d > 0.0 && d * d > (normal[0] * normal[0] + normal[1] * normal[1]) * r2 {
+            continue;
+        }
+        out[kept] = HalfPlane { n: normal, d };
+        kept += 1;
+    }
+    kept
 }
 
 #[cfg(test)]
@@ -289,6 +319,31 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Clipping by the cutting planes alone gives every overlap of the random pairs to the bit,
+    /// and leaves planes out on most of them.
+    #[test]
+    fn cutting_planes_give_the_same_bits() {
+        let mut left_out = 0;
+        for (a, qa, b, qb) in cases() {
+            let pa = placed(&a, 0.0, 0.0, qa[2]);
+            let pb = placed(&b, 0.0, 0.0, qb[2]);
+            let shift = [qb[0] - qa[0], qb[1] - qa[1]];
+            let mut all = [HalfPlane {
+                n: [0.0; 2],
+                d: 0.0,
+            }; MAX_POLYGON_VERTICES];
+            let mut cut = all;
+            let n_all = polygon_planes(&pb, shift, &mut all);
+            let n_cut = cutting_planes(&pb, shift, a.circumradius_m(), &mut cut);
+            left_out += n_all - n_cut;
+            assert_eq!(
+                clip(&pa, [0.0; 2], &all[..n_all], shift),
+                clip(&pa, [0.0; 2], &cut[..n_cut], shift)
+            );
+        }
+        assert!(left_out > 200, "{left_out} planes left out over 200 pairs");
     }
 
     #[test]

@@ -10,7 +10,7 @@ use crate::frame::WallFrame;
 use crate::law::area::{evaluate, AreaForce, AreaLaw, PairMotion};
 use crate::law::History;
 use crate::neighbor::min_image;
-use crate::overlap::{clip, polygon_planes, HalfPlane, Overlap};
+use crate::overlap::{clip, cutting_planes, HalfPlane, Overlap};
 use crate::polygon::{Polygon, MAX_POLYGON_VERTICES};
 use crate::walls::WorldWall;
 
@@ -81,7 +81,7 @@ pub(crate) fn pair_overlap(
         n: [0.0; 2],
         d: 0.0,
     }; MAX_POLYGON_VERTICES];
-    let np = polygon_planes(vj, c_j, &mut planes);
+    let np = cutting_planes(vj, c_j, polys[i].circumradius_m(), &mut planes);
     clip(vi, [0.0; 2], &planes[..np], c_j).map(|o| (o, c_j))
 }
 
