@@ -4,6 +4,7 @@
 //! the paper's closed-form estimates of that speed (eqs. 11 and 13) read from the description.
 
 use crate::{run_point, Settings, SteadyStateError, SteadyStateOptions};
+use rayon::prelude::*;
 use vibrodyn_build::CompiledMachine;
 use vibrodyn_description::{JointKind, MachineDescription};
 
@@ -80,7 +81,8 @@ pub enum TuneError {
 /// The synchronous speed in `bracket` (rad/s) that minimises the foundation force of the steady
 /// state, with `base` applied to `machine` at every point (its synchronous speed is replaced).
 ///
-/// A scan of [`TUNE_SCAN_POINTS`] points over the bracket picks the best point; Brent's method
+/// A scan of [`TUNE_SCAN_POINTS`] points over the bracket (run in parallel on rayon's pool; the
+/// result does not depend on the number of threads) picks the best point; Brent's method
 /// ([`refine`]) then narrows the interval between its neighbours until it is at most
 /// `tolerance_rad_s` wide. The result is the best evaluated point; `at_bracket_end` flags a scan
 /// minimum at an end.
@@ -105,8 +107,7 @@ pub fn tune(
             rule: format!("must be positive (got {tolerance_rad_s})"),
         });
     }
-    let mut evaluations: Vec<TunePoint> = Vec::new();
-    let mut eval = |w: f64, stage: TuneStage| -> Result<f64, TuneError> {
+    let point = |w: f64, stage: TuneStage| -> Result<TunePoint, TuneError> {
         let settings = Settings {
             synchronous_speed_rad_s: Some(w),
             ..*base
@@ -116,25 +117,39 @@ pub fn tune(
                 synchronous_speed_rad_s: w,
                 source: Box::new(source),
             })?;
-        evaluations.push(TunePoint {
+        Ok(TunePoint {
             stage,
             synchronous_speed_rad_s: w,
             omega_rad_s: s.omega_rad_s,
             foundation_force_n: s.foundation_force_n,
             throw: s.throw,
             converged: s.converged,
-            warnings: s.warnings.clone(),
-        });
-        Ok(s.foundation_force_n)
+            warnings: s.warnings,
+        })
     };
     let n = TUNE_SCAN_POINTS;
     let xs: Vec<f64> = (0..n)
         .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
         .collect();
-    let mut fs = Vec::with_capacity(n);
-    for &x in &xs {
-        fs.push(eval(x, TuneStage::Scan)?);
+    // The scan's points are independent steady states: they run in parallel (rayon's pool), each
+    // computed exactly as alone, and are kept in bracket order; the first failure in that order
+    // is the error, as in a serial scan.
+    let scanned: Vec<Result<TunePoint, TuneError>> = xs
+        .par_iter()
+        .with_max_len(1)
+        .map(|&x| point(x, TuneStage::Scan))
+        .collect();
+    let mut evaluations: Vec<TunePoint> = Vec::new();
+    for p in scanned {
+        evaluations.push(p?);
     }
+    let fs: Vec<f64> = evaluations.iter().map(|p| p.foundation_force_n).collect();
+    let mut eval = |w: f64, stage: TuneStage| -> Result<f64, TuneError> {
+        let p = point(w, stage)?;
+        let f = p.foundation_force_n;
+        evaluations.push(p);
+        Ok(f)
+    };
     let i_best = (0..n).min_by(|&a, &b| fs[a].total_cmp(&fs[b])).unwrap_or(0);
     let at_bracket_end = i_best == 0 || i_best == n - 1;
     let (lo_i, hi_i) = (i_best.saturating_sub(1), (i_best + 1).min(n - 1));

@@ -295,6 +295,10 @@ pub struct TuneArgs {
     /// How each steady state is sought.
     #[command(flatten)]
     pub steady: SteadyArgs,
+    /// Worker threads of the scan, whose points run in parallel (default: all cores; the
+    /// result is the same for any number).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=4096))]
+    pub threads: Option<u64>,
     /// JSON file for the result and every evaluated point.
     #[arg(long)]
     pub json: Option<PathBuf>,

@@ -40,14 +40,23 @@ pub fn run(args: &TuneArgs) -> Result<(), CliError> {
     };
     // Refuse bad values before the search starts.
     base.compile(machine, &origin)?;
-    let result = tune(
-        machine,
-        &origin,
-        &base,
-        &options,
-        args.bracket,
-        args.omega_tolerance,
-    )?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.map_or(0, |n| n as usize))
+        .build()
+        .map_err(|e| CliError::Argument {
+            flag: "threads",
+            rule: format!("cannot start the worker threads: {e}"),
+        })?;
+    let result = pool.install(|| {
+        tune(
+            machine,
+            &origin,
+            &base,
+            &options,
+            args.bracket,
+            args.omega_tolerance,
+        )
+    })?;
     crate::say!(
         "{:>6}  {:>25}  {:>19}  {:>20}  {:>7}  converged",
         "stage",
