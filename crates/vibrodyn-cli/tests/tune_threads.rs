@@ -41,7 +41,12 @@ fn one_and_two_threads_give_the_same_search() {
 #[test]
 fn zero_threads_are_refused() {
     let out = Command::new(env!("CARGO_BIN_EXE_vibrodyn"))
-        .args(["tune", &example("fig5/feeder_no_feed.toml"), "--threads", "0"])
+        .args([
+            "tune",
+            &example("fig5/feeder_no_feed.toml"),
+            "--threads",
+            "0",
+        ])
         .output()
         .unwrap();
     assert!(!out.status.success());

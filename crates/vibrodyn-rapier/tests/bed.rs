@@ -137,7 +137,13 @@ fn a_following_copy_reports_what_a_stepping_copy_does() {
         let load = feed.evaluate(t, host, g, &[], &[], &mut []);
         let energy = feed.energy(g, &[], &[]);
         let power = feed.power(host, &[], &[]).contact_w;
-        (load.force_n, load.torque_n_m, energy, power, feed.centre_of_mass(&[]))
+        (
+            load.force_n,
+            load.torque_n_m,
+            energy,
+            power,
+            feed.centre_of_mass(&[]),
+        )
     };
     // Half machine steps of rapier's 1e-4 s: rapier steps at every other accepted step.
     for k in 0..=1200 {
@@ -150,7 +156,10 @@ fn a_following_copy_reports_what_a_stepping_copy_does() {
         };
         run.evaluate(t, &host, g, &[], &[], &mut []);
         if k > 0 {
-            assert!(following.follow(&run), "a placed leader of the same bed is followed");
+            assert!(
+                following.follow(&run),
+                "a placed leader of the same bed is followed"
+            );
         }
         run.accept_step(t, &host, &[], &[]);
         let own = measure(&mut stepping, t, &host);
@@ -159,7 +168,10 @@ fn a_following_copy_reports_what_a_stepping_copy_does() {
         following.accept_step(t, &host, &[], &[]);
         assert_eq!(own, followed, "at t = {t} s");
     }
-    assert!(following.world().is_none(), "the follower dropped its world");
+    assert!(
+        following.world().is_none(),
+        "the follower dropped its world"
+    );
     assert!(stepping.world().is_some());
     // A follower cannot be followed, and a bed of another size is refused.
     let other = RapierBed::fill_and_settle(&spec(20, TroughEnds::Periodic, 0.3)).unwrap();

@@ -10,6 +10,7 @@ mod figures;
 mod minima;
 mod scheme_check;
 
+use crate::progress::Progress;
 use crate::report::{write_csv, StudyResult};
 use rayon::prelude::*;
 use std::fmt::Write as _;
@@ -166,6 +167,7 @@ pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
         let mass = feed.map(|f| f.mass_kg()).unwrap_or(0.0);
         Ok((start.elapsed().as_secs_f64(), particles, mass))
     };
+    eprintln!("[fidelity] settling the particle beds (once, then cached)");
     let (settle_s, particles, bed_mass) = settle_bed("DEM bed")?;
     let (polygon_settle_s, polygons, polygon_mass) = settle_bed("polygon bed")?;
     // The rapier bed, likewise settled once (cached in memory).
@@ -192,6 +194,7 @@ pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
         })
         .collect();
     let sweep_start = Instant::now();
+    let progress = Progress::new("fidelity sweep", grid.len());
     let points: Vec<Point> = grid
         .par_iter()
         .map(|&(v, throw, supply)| {
@@ -202,6 +205,7 @@ pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
                 &settings(&vs[v], throw, supply),
                 &vs[v].options,
             );
+            progress.tick();
             Point {
                 variant: v,
                 throw,
@@ -215,6 +219,7 @@ pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
     let sweep_s = sweep_start.elapsed().as_secs_f64();
 
     // Cost: each model's point at COST_POINT alone (nothing else running in this process).
+    let progress = Progress::new("fidelity cost, one point per model alone", vs.len());
     let mut costs = Vec::new();
     for v in &vs {
         let t = Instant::now();
@@ -226,6 +231,7 @@ pub fn run(examples: &Path, out: &Path) -> StudyResult<String> {
         )?;
         let wall = t.elapsed().as_secs_f64();
         costs.push((wall, r.simulated_s));
+        progress.tick();
     }
     // The DEM beds run again by RK4 at the checked supply.
     let beds: Vec<usize> = (0..vs.len())

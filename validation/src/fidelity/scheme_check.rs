@@ -5,6 +5,7 @@
 //! of the measure itself, and the cost of each is timed alone.
 
 use super::{settings, Point, Variant, COST_POINT, THROWS};
+use crate::progress::Progress;
 use crate::report::{StudyResult, Table};
 use rayon::prelude::*;
 use std::fmt::Write as _;
@@ -54,10 +55,15 @@ pub(super) fn run(vs: &[Variant], beds: &[usize]) -> StudyResult<Vec<Check>> {
                 .map(move |&k| (v, k))
         })
         .collect();
+    let progress = Progress::new(
+        "fidelity: the particle beds by RK4",
+        side.len() + beds.len(),
+    );
     let parallel: Vec<Result<Check, String>> = side
         .par_iter()
         .map(|&(v, throw)| {
             let (r, wall_s) = reference(v, throw).map_err(|e| e.to_string())?;
+            progress.tick();
             Ok(Check {
                 variant: v,
                 throw,
@@ -73,6 +79,7 @@ pub(super) fn run(vs: &[Variant], beds: &[usize]) -> StudyResult<Vec<Check>> {
     }
     for &v in beds {
         let (r, wall_s) = reference(v, COST_POINT.0)?;
+        progress.tick();
         checks.push(Check {
             variant: v,
             throw: COST_POINT.0,
