@@ -96,17 +96,22 @@ fn settled_bed_presses_with_its_weight() {
     assert!(f[0].abs() < 5e-3 * weight, "horizontal force {} N", f[0]);
 }
 
-fn shaken(feed: &mut RapierBedFeed, steps: usize) -> Vec<[f64; 3]> {
+/// The trough shaken vertically, 2 mm at 100 rad/s, at time `t`.
+fn shaking_host(t: f64) -> HostState {
     let (a, w) = (2e-3, 100.0);
+    HostState {
+        position_m: [0.0, a * (w * t).sin()],
+        angle_rad: 0.0,
+        velocity_m_s: [0.0, a * w * (w * t).cos()],
+        angular_velocity_rad_s: 0.0,
+    }
+}
+
+fn shaken(feed: &mut RapierBedFeed, steps: usize) -> Vec<[f64; 3]> {
     let mut out = Vec::new();
     for k in 0..=steps {
         let t = k as f64 * 1e-4;
-        let host = HostState {
-            position_m: [0.0, a * (w * t).sin()],
-            angle_rad: 0.0,
-            velocity_m_s: [0.0, a * w * (w * t).cos()],
-            angular_velocity_rad_s: 0.0,
-        };
+        let host = shaking_host(t);
         let load = feed.evaluate(t, &host, [0.0, -G], &[], &[], &mut []);
         out.push([load.force_n[0], load.force_n[1], load.torque_n_m]);
         feed.accept_step(t, &host, &[], &[]);
@@ -132,7 +137,7 @@ fn a_following_copy_reports_what_a_stepping_copy_does() {
     let mut run = RapierBedFeed::new("feed", bed.clone());
     let mut stepping = RapierBedFeed::new("feed", bed.clone());
     let mut following = RapierBedFeed::new("feed", bed);
-    let (a, w, g) = (2e-3, 100.0, [0.0, -G]);
+    let g = [0.0, -G];
     let measure = |feed: &mut RapierBedFeed, t: f64, host: &HostState| {
         let load = feed.evaluate(t, host, g, &[], &[], &mut []);
         let energy = feed.energy(g, &[], &[]);
@@ -148,12 +153,7 @@ fn a_following_copy_reports_what_a_stepping_copy_does() {
     // Half machine steps of rapier's 1e-4 s: rapier steps at every other accepted step.
     for k in 0..=1200 {
         let t = k as f64 * 5e-5;
-        let host = HostState {
-            position_m: [0.0, a * (w * t).sin()],
-            angle_rad: 0.0,
-            velocity_m_s: [0.0, a * w * (w * t).cos()],
-            angular_velocity_rad_s: 0.0,
-        };
+        let host = shaking_host(t);
         run.evaluate(t, &host, g, &[], &[], &mut []);
         if k > 0 {
             assert!(

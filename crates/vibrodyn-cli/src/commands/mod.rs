@@ -12,6 +12,7 @@ mod steady;
 mod sweep;
 mod tune;
 mod work_precision;
+mod workers;
 
 use crate::cli::{Cli, Command};
 use crate::error::CliError;

@@ -40,13 +40,7 @@ pub fn run(args: &TuneArgs) -> Result<(), CliError> {
     };
     // Refuse bad values before the search starts.
     base.compile(machine, &origin)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads.map_or(0, |n| n as usize))
-        .build()
-        .map_err(|e| CliError::Argument {
-            flag: "threads",
-            rule: format!("cannot start the worker threads: {e}"),
-        })?;
+    let pool = super::workers::worker_pool(args.threads)?;
     let result = pool.install(|| {
         tune(
             machine,

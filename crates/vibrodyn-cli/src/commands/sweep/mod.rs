@@ -238,13 +238,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             done.len()
         );
     }
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads.map_or(0, |n| n as usize))
-        .build()
-        .map_err(|e| CliError::Argument {
-            flag: "threads",
-            rule: format!("cannot start the worker threads: {e}"),
-        })?;
+    let pool = super::workers::worker_pool(args.threads)?;
     let bar = if std::io::stderr().is_terminal() {
         let bar =
             ProgressBar::with_draw_target(Some(todo.len() as u64), ProgressDrawTarget::stderr());
