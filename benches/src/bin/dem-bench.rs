@@ -17,10 +17,12 @@ use vibrodyn_benches::dem_scaling::{self, lammps_available, ScalingOptions, Scal
 #[command(about = "2D vibrated-bed benchmark (vibrodyn-dem vs LAMMPS)")]
 struct Args {
     /// Particle counts of the peer beds (comma separated); reads settled/settled_N<n>.data(.gz).
-    #[arg(long, value_delimiter = ',', default_value = "500,2000,8000,32000")]
+    /// The flag with no value runs none.
+    #[arg(long, value_delimiter = ',', num_args = 0.., default_value = "500,2000,8000,32000")]
     n: Vec<usize>,
-    /// Particle counts of the constant-depth beds (multiples of the smallest peer bed; empty: none).
-    #[arg(long, value_delimiter = ',', default_value = "500,2000,8000,32000")]
+    /// Particle counts of the constant-depth beds (multiples of the smallest peer bed); the flag
+    /// with no value runs none.
+    #[arg(long, value_delimiter = ',', num_args = 0.., default_value = "500,2000,8000,32000")]
     constant_depth_n: Vec<usize>,
     /// Thread counts (comma separated; the first is the reference of speed-up and bits).
     #[arg(long, value_delimiter = ',', default_value = "1,2")]
@@ -56,7 +58,9 @@ fn main() {
 fn run() -> Result<(), String> {
     let args = Args::parse();
     if args.steps == 0 || (args.n.is_empty() && args.constant_depth_n.is_empty()) {
-        return Err("--steps must be >= 1 and --n or --constant-depth-n non-empty".into());
+        return Err(
+            "--steps must be >= 1, and --n or --constant-depth-n must name at least one bed".into(),
+        );
     }
     if args.threads.contains(&0) || args.lammps_ranks.contains(&0) {
         return Err("--threads and --lammps-ranks take counts >= 1".into());
@@ -148,5 +152,25 @@ fn print_table(rows: &[ScalingRow]) {
                 log_log_slope(&xy)
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_size_flag_without_values_runs_no_bed_of_that_kind() {
+        let args = Args::try_parse_from(["dem-bench", "--n", "2000", "--constant-depth-n"])
+            .expect("the flag alone parses");
+        assert_eq!(args.n, vec![2000]);
+        assert!(args.constant_depth_n.is_empty());
+        let args = Args::try_parse_from(["dem-bench", "--n", "--constant-depth-n", "500,1000"])
+            .expect("the flag alone parses");
+        assert!(args.n.is_empty());
+        assert_eq!(args.constant_depth_n, vec![500, 1000]);
+        let args = Args::try_parse_from(["dem-bench"]).expect("defaults parse");
+        assert_eq!(args.constant_depth_n, vec![500, 2000, 8000, 32000]);
+        assert!(Args::try_parse_from(["dem-bench", "--n", "x"]).is_err());
     }
 }
