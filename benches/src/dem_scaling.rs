@@ -70,6 +70,49 @@ impl ScalingRow {
     }
 }
 
+impl ScalingOptions {
+    /// Check the options before any bed runs: at least one bed, steps, thermo interval, thread
+    /// and rank counts of at least one, and constant-depth sizes that are whole multiples of
+    /// the smallest peer bed (500 when there is none).
+    pub fn validate(&self) -> Result<(), String> {
+        if self.peer_n.is_empty() && self.constant_depth_n.is_empty() {
+            return Err("--n or --constant-depth-n must name at least one bed".into());
+        }
+        if self.steps == 0 {
+            return Err("--steps must be >= 1".into());
+        }
+        if self.thermo == 0 {
+            return Err("--thermo must be >= 1 (a thermo row every that many steps)".into());
+        }
+        if self.threads.is_empty() || self.threads.contains(&0) {
+            return Err("--threads takes counts >= 1 (at least one)".into());
+        }
+        if self.lammps_ranks.contains(&0) {
+            return Err("--lammps-ranks takes counts >= 1".into());
+        }
+        if let Some(&n) = self.peer_n.iter().find(|&&n| n == 0) {
+            return Err(format!("--n: a bed of {n} particles is no bed"));
+        }
+        let base_n = self.constant_depth_base_n();
+        if let Some(&n) = self
+            .constant_depth_n
+            .iter()
+            .find(|&&n| n == 0 || n % base_n != 0)
+        {
+            return Err(format!(
+                "--constant-depth-n: N={n} is not a positive multiple of the {base_n}-particle \
+                 bed it repeats (the smallest of --n, else 500)"
+            ));
+        }
+        Ok(())
+    }
+
+    /// The peer bed that the constant-depth beds repeat: the smallest of `peer_n`, else 500.
+    fn constant_depth_base_n(&self) -> usize {
+        self.peer_n.iter().copied().min().unwrap_or(500)
+    }
+}
+
 /// Whether LAMMPS can run here (`lmp` on PATH, and `mpirun` for more than one rank).
 pub fn lammps_available(ranks: &[usize]) -> bool {
     on_path("lmp") && (ranks.iter().all(|&r| r <= 1) || on_path("mpirun"))
@@ -80,10 +123,13 @@ pub fn run(
     opts: &ScalingOptions,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Vec<ScalingRow>, String> {
-    std::fs::create_dir_all(&opts.out).map_err(|e| format!("{}: {e}", opts.out.display()))?;
-    if opts.threads.is_empty() {
-        return Err("at least one thread count is needed".into());
-    }
+    opts.validate()?;
+    std::fs::create_dir_all(&opts.out).map_err(|e| {
+        format!(
+            "cannot create the output folder {}: {e}",
+            opts.out.display()
+        )
+    })?;
     let mut rows = Vec::new();
     for &n in &opts.peer_n {
         let file = peer_bed_file(&opts.bench_dir, n, &opts.out)?;
@@ -108,7 +154,7 @@ pub fn run(
         rows.extend(bed_rows("peer", &bed, opts, &lammps, progress)?);
     }
     if !opts.constant_depth_n.is_empty() {
-        let base_n = opts.peer_n.iter().copied().min().unwrap_or(500);
+        let base_n = opts.constant_depth_base_n();
         let base = BedState::read(&peer_bed_file(&opts.bench_dir, base_n, &opts.out)?)?;
         for &n in &opts.constant_depth_n {
             if n % base.len() != 0 {
@@ -202,4 +248,54 @@ pub fn write_csv(path: &Path, rows: &[ScalingRow]) -> Result<(), String> {
         ));
     }
     std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn options() -> ScalingOptions {
+        ScalingOptions {
+            peer_n: vec![2000],
+            constant_depth_n: vec![4000],
+            threads: vec![1, 2],
+            steps: 100,
+            thermo: 10,
+            bench_dir: PathBuf::from("bench"),
+            out: PathBuf::from("out"),
+            lammps_ranks: vec![1],
+        }
+    }
+
+    /// Each bad option is refused with the flag it came from, before any bed runs.
+    #[test]
+    fn bad_options_are_refused_naming_the_flag() {
+        assert_eq!(options().validate(), Ok(()));
+        let cases: [(&str, fn(&mut ScalingOptions)); 8] = [
+            ("--n or --constant-depth-n", |o| {
+                o.peer_n.clear();
+                o.constant_depth_n.clear()
+            }),
+            ("--steps", |o| o.steps = 0),
+            ("--thermo", |o| o.thermo = 0),
+            ("--threads", |o| o.threads = vec![1, 0]),
+            ("--threads", |o| o.threads.clear()),
+            ("--lammps-ranks", |o| o.lammps_ranks = vec![0]),
+            ("--constant-depth-n", |o| o.constant_depth_n = vec![3000]),
+            ("--n", |o| o.peer_n = vec![0]),
+        ];
+        for (flag, spoil) in cases {
+            let mut o = options();
+            spoil(&mut o);
+            let e = o.validate().expect_err(flag);
+            assert!(e.contains(flag), "{flag}: {e}");
+        }
+        // Without peer beds the constant-depth beds repeat the 500-particle bed.
+        let mut o = options();
+        o.peer_n.clear();
+        o.constant_depth_n = vec![1500];
+        assert_eq!(o.validate(), Ok(()));
+        o.constant_depth_n = vec![1200];
+        assert!(o.validate().is_err());
+    }
 }

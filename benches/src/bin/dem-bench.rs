@@ -10,7 +10,7 @@
 use std::path::PathBuf;
 
 use clap::Parser;
-use vibrodyn_benches::dem_bed::{default_bench_dir, log_log_slope};
+use vibrodyn_benches::dem_bed::{default_bench_dir, log_log_slope, SKIN_M};
 use vibrodyn_benches::dem_scaling::{self, lammps_available, ScalingOptions, ScalingRow};
 
 #[derive(Parser, Debug)]
@@ -57,23 +57,11 @@ fn main() {
 
 fn run() -> Result<(), String> {
     let args = Args::parse();
-    if args.steps == 0 || (args.n.is_empty() && args.constant_depth_n.is_empty()) {
-        return Err(
-            "--steps must be >= 1, and --n or --constant-depth-n must name at least one bed".into(),
-        );
-    }
-    if args.threads.contains(&0) || args.lammps_ranks.contains(&0) {
-        return Err("--threads and --lammps-ranks take counts >= 1".into());
-    }
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| std::env::temp_dir().join("vibrodyn-dem-bench"));
-    let lammps = !args.no_lammps && lammps_available(&args.lammps_ranks);
-    if !lammps {
-        println!("note: LAMMPS not run (`lmp`, or `mpirun` for several ranks, not on PATH, or --no-lammps)");
-    }
-    let opts = ScalingOptions {
+    let mut opts = ScalingOptions {
         peer_n: args.n.clone(),
         constant_depth_n: args.constant_depth_n.clone(),
         threads: args.threads.clone(),
@@ -81,13 +69,14 @@ fn run() -> Result<(), String> {
         thermo: args.thermo,
         bench_dir: args.bench_dir.clone(),
         out: out.clone(),
-        lammps_ranks: if lammps {
-            args.lammps_ranks.clone()
-        } else {
-            Vec::new()
-        },
+        lammps_ranks: args.lammps_ranks.clone(),
     };
-    println!("steps={} skin_m=0.001 dt=1e-5", args.steps);
+    opts.validate()?;
+    if args.no_lammps || !lammps_available(&args.lammps_ranks) {
+        println!("note: LAMMPS not run (`lmp`, or `mpirun` for several ranks, not on PATH, or --no-lammps)");
+        opts.lammps_ranks.clear();
+    }
+    println!("steps={} skin_m={SKIN_M} dt=1e-5", args.steps);
     let rows = dem_scaling::run(&opts, &mut |what| eprintln!("running: {what}"))?;
     print_table(&rows);
     let csv = out.join("dem_bench.csv");
