@@ -113,6 +113,19 @@ impl ScalingOptions {
     }
 }
 
+/// A speed-up over one thread above the thread count by more than this share means the machine
+/// ran at another speed during one of the two runs (two threads cannot do more than twice the
+/// work of one).
+pub const SUPERLINEAR_MARGIN: f64 = 0.05;
+
+/// The rows whose speed-up is above their thread count by more than [`SUPERLINEAR_MARGIN`]:
+/// when there are any, every timing of the run is suspect.
+pub fn superlinear(rows: &[ScalingRow]) -> Vec<&ScalingRow> {
+    rows.iter()
+        .filter(|r| r.speedup > r.threads as f64 * (1.0 + SUPERLINEAR_MARGIN))
+        .collect()
+}
+
 /// Whether LAMMPS can run here (`lmp` on PATH, and `mpirun` for more than one rank).
 pub fn lammps_available(ranks: &[usize]) -> bool {
     on_path("lmp") && (ranks.iter().all(|&r| r <= 1) || on_path("mpirun"))
@@ -271,7 +284,8 @@ mod tests {
     #[test]
     fn bad_options_are_refused_naming_the_flag() {
         assert_eq!(options().validate(), Ok(()));
-        let cases: [(&str, fn(&mut ScalingOptions)); 8] = [
+        type Spoil = fn(&mut ScalingOptions);
+        let cases: [(&str, Spoil); 8] = [
             ("--n or --constant-depth-n", |o| {
                 o.peer_n.clear();
                 o.constant_depth_n.clear()

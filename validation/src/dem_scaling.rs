@@ -8,7 +8,8 @@ use std::path::Path;
 
 use vibrodyn_benches::dem_bed::default_bench_dir;
 use vibrodyn_benches::dem_scaling::{
-    lammps_available, run as run_table, write_csv, ScalingOptions, ScalingRow,
+    lammps_available, run as run_table, superlinear, write_csv, ScalingOptions, ScalingRow,
+    SUPERLINEAR_MARGIN,
 };
 use vibrodyn_plot::{LegendPosition, LinePlot, Series};
 
@@ -92,6 +93,9 @@ fn plot(rows: &[ScalingRow], png: &Path) -> Result<(), String> {
         .map_err(|e| e.to_string())
 }
 
+/// Outcome of a speed target when the run's timings are inconsistent.
+const NOT_MEASURED: &str = "not measured (timings inconsistent, see above)";
+
 /// "met" / "not met" for a value against a lower bound.
 fn outcome(value: f64, at_least: f64) -> &'static str {
     if value >= at_least {
@@ -164,6 +168,8 @@ fn targets(rows: &[ScalingRow]) -> String {
         rows.iter()
             .find(|r| r.series == series && r.n == n && r.threads == threads)
     };
+    let suspect = superlinear(rows);
+    let timed = |o: &'static str| if suspect.is_empty() { o } else { NOT_MEASURED };
     let (lo, hi) = (SIZES[0], SIZES[SIZES.len() - 1]);
     for series in ["constant_depth", "peer"] {
         if let (Some(a), Some(b)) = (one(series, lo, 1), one(series, hi, 1)) {
@@ -175,7 +181,7 @@ fn targets(rows: &[ScalingRow]) -> String {
                 ),
                 format!(">= {LINEAR_RATIO}"),
                 format!("{ratio:.2}"),
-                outcome(ratio, LINEAR_RATIO).into(),
+                timed(outcome(ratio, LINEAR_RATIO)).into(),
             ]);
         }
     }
@@ -186,7 +192,7 @@ fn targets(rows: &[ScalingRow]) -> String {
                     format!("ahead of LAMMPS per core, peer bed N = {n}, {threads} thread(s)"),
                     format!(">= {LAMMPS_RATIO}x"),
                     format!("{ratio:.2}x"),
-                    outcome(ratio, LAMMPS_RATIO).into(),
+                    timed(outcome(ratio, LAMMPS_RATIO)).into(),
                 ]);
             }
         }
@@ -194,7 +200,11 @@ fn targets(rows: &[ScalingRow]) -> String {
     for series in ["peer", "constant_depth"] {
         for &n in SIZES.iter().filter(|&&n| n >= 8000) {
             if let Some(r) = one(series, n, 2) {
-                let ok = r.same_bits && r.speedup >= THREAD_SPEEDUP;
+                let verdict = if !r.same_bits {
+                    "not met"
+                } else {
+                    timed(outcome(r.speedup, THREAD_SPEEDUP))
+                };
                 t.row(vec![
                     format!(
                         "2 threads over 1, {} bed N = {n}, same bits",
@@ -202,14 +212,95 @@ fn targets(rows: &[ScalingRow]) -> String {
                     ),
                     format!(">= {THREAD_SPEEDUP}x, bits equal"),
                     format!("{:.2}x, bits equal: {}", r.speedup, r.same_bits),
-                    if ok { "met" } else { "not met" }.into(),
+                    verdict.into(),
                 ]);
             }
         }
     }
-    format!(
+    let mut md = String::new();
+    if !suspect.is_empty() {
+        let list: Vec<String> = suspect
+            .iter()
+            .map(|r| {
+                format!(
+                    "{} N = {}: {} threads {:.2}x one thread",
+                    r.series.replace('_', " "),
+                    r.n,
+                    r.threads,
+                    r.speedup
+                )
+            })
+            .collect();
+        md.push_str(&format!(
+            "**Timings inconsistent.** Speed-up above the thread count (by more than {:.0} %) in \
+             {}: the machine ran at another speed during one of the runs compared, so no speed \
+             target of this run is judged. Run the study again on a quieter machine.\n\n",
+            SUPERLINEAR_MARGIN * 100.0,
+            list.join("; ")
+        ));
+    }
+    md.push_str(&format!(
         "Speed targets, computed from the rows above (one run each; on a shared virtual machine \
          repeated runs scatter by about 10-20 %):\n\n{}\n",
         t.markdown()
-    )
+    ));
+    md
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(series: &'static str, n: usize, threads: usize, rate: f64, speedup: f64) -> ScalingRow {
+        ScalingRow {
+            series,
+            n,
+            threads,
+            particle_steps_per_s: rate,
+            per_thread: rate / threads as f64,
+            speedup,
+            same_bits: true,
+            lammps: vec![(1, 1e6)],
+            ke_ratio: Some(1.0),
+            com_difference_m: Some(0.0),
+        }
+    }
+
+    fn rows(speedup_8000: f64) -> Vec<ScalingRow> {
+        let mut rows = Vec::new();
+        for series in ["peer", "constant_depth"] {
+            for n in SIZES {
+                let s = if n == 8000 { speedup_8000 } else { 1.9 };
+                rows.push(row(series, n, 1, 2e7, 1.0));
+                rows.push(row(series, n, 2, 2e7 * s, s));
+            }
+        }
+        rows
+    }
+
+    #[test]
+    fn a_speed_up_above_the_thread_count_withholds_the_speed_verdicts() {
+        let md = targets(&rows(1.9));
+        assert!(!md.contains("inconsistent"), "{md}");
+        assert!(md.contains("| met |"), "{md}");
+        let md = targets(&rows(2.3));
+        assert!(md.contains("**Timings inconsistent.**"), "{md}");
+        assert!(md.contains("peer N = 8000: 2 threads 2.30x"), "{md}");
+        assert!(
+            !md.contains("| met |") && !md.contains("| not met |"),
+            "{md}"
+        );
+        // Within the margin (2 threads at 2.08x) the run is still judged.
+        assert!(!targets(&rows(2.08)).contains("inconsistent"));
+    }
+
+    #[test]
+    fn different_bits_fail_whatever_the_timings() {
+        let mut r = rows(2.3);
+        r.iter_mut()
+            .filter(|r| r.threads == 2 && r.n == 32000)
+            .for_each(|r| r.same_bits = false);
+        let md = targets(&r);
+        assert!(md.contains("bits equal: false | not met |"), "{md}");
+    }
 }

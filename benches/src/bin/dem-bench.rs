@@ -79,6 +79,13 @@ fn run() -> Result<(), String> {
     println!("steps={} skin_m={SKIN_M} dt=1e-5", args.steps);
     let rows = dem_scaling::run(&opts, &mut |what| eprintln!("running: {what}"))?;
     print_table(&rows);
+    for r in dem_scaling::superlinear(&rows) {
+        println!(
+            "warning: {} N={}: {} threads ran {:.2}x one thread, more than the thread count; the \
+             machine's speed changed during the runs, so these timings are not a measurement",
+            r.series, r.n, r.threads, r.speedup
+        );
+    }
     let csv = out.join("dem_bench.csv");
     dem_scaling::write_csv(&csv, &rows)?;
     println!("table and series written to {}", out.display());
