@@ -8,7 +8,7 @@ pub const USAGE: &str = "\
 usage:
   vibrodyn-bench [ratios] [--repeats N]
       cost ratios against baselines run in the same process (median of N samples, default 11)
-  vibrodyn-bench work-precision [--system two_mass|hertz_bounce|feeder] [--out FILE.csv]
+  vibrodyn-bench work-precision [--system two_mass|hertz_bounce|feeder|feeder_stiff] [--out FILE.csv]
                                 [--plot FILE.png] [--repeats N]
       every scheme over a range of steps/tolerances against a converged reference
       (default system two_mass, repeats 5); --plot also writes FILE_rhs_evals.png

@@ -15,11 +15,14 @@ use vibrodyn_integrate::{integrate, NoObserver, Scheme};
 
 /// The schemes the report times and measures: a label, the scheme without its step or
 /// tolerance, and the step (s) or relative tolerance.
-pub const SCHEMES: [(&str, &str, f64); 5] = [
+pub const SCHEMES: [(&str, &str, f64); 8] = [
     ("rkc(3)", "rkc:stages=3", 3.5e-5),
     ("rk4", "rk4", 3.5e-5),
     ("rk4", "rk4", 2.5e-5),
     ("rk4", "rk4", 1.25e-5),
+    ("split_rk4", "split_rk4", 4e-4),
+    ("split_rk4", "split_rk4", 2e-4),
+    ("split_rk4", "split_rk4", 1e-4),
     ("dopri5", "dopri5", 1e-6),
 ];
 

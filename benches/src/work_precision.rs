@@ -12,7 +12,11 @@
 //! - [`Study::Feeder`]: `examples/feeder_frahm.toml`, the paper's feeder with 800 kg of feed in
 //!   5 x 4 layers, motors driving, from its linear start for [`FEEDER_T_END_S`]; the quantity is
 //!   the foundation force over the last [`FEEDER_WINDOW_S`], sampled every [`FEEDER_SAMPLE_S`],
-//!   against an RK4 reference at [`FEEDER_REFERENCE_STEP_S`] checked against twice that step.
+//!   against an RK4 reference at [`FEEDER_REFERENCE_STEP_S`] checked against twice that step;
+//! - [`Study::FeederStiff`]: `examples/work_precision/feeder_stiff_regularisation.toml`, the same
+//!   feeder with its friction and branch-switch regularisations ten times tighter (1e-4 m/s),
+//!   the same quantity against RK4 at [`FEEDER_STIFF_REFERENCE_STEP_S`] checked against twice
+//!   that step: where the regularisations, not the machine, bound the explicit schemes' steps.
 
 use std::path::{Path, PathBuf};
 use vibrodyn_analysis::{work_precision, Quantity, WorkPrecisionReport, WorkPrecisionSpec};
@@ -44,6 +48,9 @@ pub const FEEDER_SAMPLE_S: f64 = 1e-4;
 /// Step of the RK4 reference of the feeder study, s (checked against twice this step).
 pub const FEEDER_REFERENCE_STEP_S: f64 = 1.5625e-6;
 
+/// Step of the RK4 reference of the stiff feeder study, s (checked against twice this step).
+pub const FEEDER_STIFF_REFERENCE_STEP_S: f64 = 7.8125e-7;
+
 /// Timed runs per point of the feeder study at most (`--repeats` is capped to it): one sweep
 /// takes about a minute of CPU, the implicit scheme alone a third of it, and the cost axis that
 /// matters is the evaluation count, which does not depend on the timing.
@@ -58,11 +65,13 @@ pub enum Study {
     HertzBounce,
     /// The paper's feeder with 800 kg of feed in 5 x 4 layers, foundation force.
     Feeder,
+    /// The same feeder with its regularisations ten times tighter, foundation force.
+    FeederStiff,
 }
 
 impl Study {
     /// Names accepted by `--system`.
-    pub const NAMES: [&'static str; 3] = ["two_mass", "hertz_bounce", "feeder"];
+    pub const NAMES: [&'static str; 4] = ["two_mass", "hertz_bounce", "feeder", "feeder_stiff"];
 
     /// The study of a `--system` name.
     pub fn from_name(name: &str) -> Result<Self, String> {
@@ -70,6 +79,7 @@ impl Study {
             "two_mass" => Ok(Study::TwoMass),
             "hertz_bounce" => Ok(Study::HertzBounce),
             "feeder" => Ok(Study::Feeder),
+            "feeder_stiff" => Ok(Study::FeederStiff),
             other => Err(format!(
                 "unknown system `{other}` (known: {})",
                 Self::NAMES.join(", ")
@@ -83,6 +93,7 @@ impl Study {
             Study::TwoMass => "two_mass",
             Study::HertzBounce => "hertz_bounce",
             Study::Feeder => "feeder",
+            Study::FeederStiff => "feeder_stiff",
         }
     }
 
@@ -91,7 +102,7 @@ impl Study {
         match self {
             Study::TwoMass => "relative error of the trough amplitude [-]",
             Study::HertzBounce => "error of the final energy / initial energy [-]",
-            Study::Feeder => "relative error of the foundation force [-]",
+            Study::Feeder | Study::FeederStiff => "relative error of the foundation force [-]",
         }
     }
 
@@ -167,6 +178,7 @@ impl Study {
                 };
                 vec![
                     Sweep::steps("rk4", p("rk4"), &halvings(2e-4, 7)),
+                    Sweep::steps("split_rk4", p("split_rk4"), &halvings(4e-4, 7)),
                     Sweep::steps("rkc(3)", p("rkc:stages=3"), &halvings(2e-4, 7)),
                     Sweep::steps("velocity_verlet", p("velocity_verlet"), &halvings(1e-4, 7)),
                     Sweep::steps(
@@ -182,6 +194,18 @@ impl Study {
                     ),
                 ]
             }
+            // The schemes of the stiff studies above that are not far behind: the explicit
+            // ones with long stability (rk4, rkc) against the splitting scheme.
+            Study::FeederStiff => {
+                let halvings = |hi: f64, n: usize| -> Vec<f64> {
+                    (0..n).map(|k| hi / 2f64.powi(k as i32)).collect()
+                };
+                vec![
+                    Sweep::steps("rk4", p("rk4"), &halvings(1e-4, 7)),
+                    Sweep::steps("split_rk4", p("split_rk4"), &halvings(4e-4, 6)),
+                    Sweep::steps("rkc(3)", p("rkc:stages=3"), &halvings(1e-4, 7)),
+                ]
+            }
         }
     }
 
@@ -192,6 +216,7 @@ impl Study {
             Study::TwoMass => examples.join("work_precision/two_mass.toml"),
             Study::HertzBounce => examples.join("work_precision/hertz_bounce.toml"),
             Study::Feeder => crate::feeder::default_feeder_path(),
+            Study::FeederStiff => examples.join("work_precision/feeder_stiff_regularisation.toml"),
         }
     }
 
@@ -232,6 +257,17 @@ impl Study {
                 output_interval_s: Some(FEEDER_SAMPLE_S),
                 repeats: repeats.min(FEEDER_MAX_REPEATS),
                 reference_start: Some(2.0 * FEEDER_REFERENCE_STEP_S),
+                max_refinements: 1,
+                reference_tolerance: 1e-4,
+                ..base
+            },
+            Study::FeederStiff => WorkPrecisionSpec {
+                t_end_s: FEEDER_T_END_S,
+                quantity: Quantity::FoundationForce,
+                window_s: FEEDER_WINDOW_S,
+                output_interval_s: Some(FEEDER_SAMPLE_S),
+                repeats: repeats.min(FEEDER_MAX_REPEATS),
+                reference_start: Some(2.0 * FEEDER_STIFF_REFERENCE_STEP_S),
                 max_refinements: 1,
                 reference_tolerance: 1e-4,
                 ..base
@@ -423,7 +459,12 @@ mod tests {
 
     #[test]
     fn every_sweep_value_is_a_valid_scheme() {
-        for study in [Study::TwoMass, Study::HertzBounce, Study::Feeder] {
+        for study in [
+            Study::TwoMass,
+            Study::HertzBounce,
+            Study::Feeder,
+            Study::FeederStiff,
+        ] {
             for sweep in study.sweeps() {
                 for &x in &sweep.values {
                     sweep.scheme_at(x).unwrap();

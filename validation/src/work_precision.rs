@@ -13,6 +13,10 @@ use vibrodyn_benches::work_precision::{cheapest_at, plot_points, summary, write_
 /// Timed runs per point (the median wall time is reported; the feeder's are capped at one).
 const REPEATS: usize = 5;
 
+/// Schemes whose work is not all in their evaluations (the splitting scheme's implicit
+/// relaxations): ranked by wall time only.
+const UNCOUNTED_WORK: [&str; 1] = ["split_rk4"];
+
 /// The force accuracies of the feeder's table.
 const FEEDER_TARGETS: [f64; 3] = [1e-2, 1e-3, 1e-4];
 
@@ -24,6 +28,7 @@ pub fn run(out: &Path) -> Result<String, String> {
         (Study::TwoMass, "work_precision"),
         (Study::HertzBounce, "work_precision_hertz_bounce"),
         (Study::Feeder, "work_precision_feeder"),
+        (Study::FeederStiff, "work_precision_feeder_stiff"),
     ] {
         let (points, description) = study.run(REPEATS)?;
         write_csv(&points, &out.join(format!("{stem}.csv")))?;
@@ -39,7 +44,7 @@ pub fn run(out: &Path) -> Result<String, String> {
             study.name(),
             summary(&points)
         ));
-        if study == Study::Feeder {
+        if matches!(study, Study::Feeder | Study::FeederStiff) {
             let mut table = Table::new(&[
                 "relative force error at most",
                 "cheapest scheme (fewest evaluations)",
@@ -50,6 +55,8 @@ pub fn run(out: &Path) -> Result<String, String> {
             ]);
             for target in FEEDER_TARGETS {
                 let mut rows = cheapest_at(&points, target);
+                // Work the evaluation count does not see: left out of this ranking.
+                rows.retain(|r| !UNCOUNTED_WORK.contains(&r.0.as_str()));
                 rows.sort_by_key(|r| r.2);
                 match rows.first() {
                     Some((label, x, evals, wall)) => table.row(vec![
@@ -71,8 +78,57 @@ pub fn run(out: &Path) -> Result<String, String> {
                     ]),
                 }
             }
-            md.push_str("Which scheme is cheapest on the loaded feeder at each accuracy of the foundation force:\n\n");
+            md.push_str(&format!(
+                "Which scheme is cheapest on {} at each accuracy of the foundation force:\n\n",
+                if study == Study::Feeder {
+                    "the loaded feeder"
+                } else {
+                    "the loaded feeder with the tighter regularisations"
+                }
+            ));
             md.push_str(&table.markdown());
+            md.push('\n');
+            md.push_str(&format!(
+                "{} left out of that ranking: besides its evaluations it solves the columns' \
+                 rate-dependent forces implicitly twice per step, work the evaluation count does \
+                 not see (so the figure of error against evaluations flatters it). By the wall \
+                 time of the run (one timing per point, on a shared machine, so within tens of \
+                 per cent):\n\n",
+                UNCOUNTED_WORK.join(", ")
+            ));
+            let mut by_wall = Table::new(&[
+                "relative force error at most",
+                "fastest scheme",
+                "its step or rtol",
+                "wall time of the run [s]",
+                "next fastest",
+            ]);
+            for target in FEEDER_TARGETS {
+                let mut rows = cheapest_at(&points, target);
+                rows.sort_by(|a, b| a.3.total_cmp(&b.3));
+                let next = |i: usize| {
+                    rows.get(i).map_or("-".into(), |r| {
+                        format!("{} at {:.3e} ({:.3} s)", r.0, r.1, r.3)
+                    })
+                };
+                match rows.first() {
+                    Some((label, x, _, wall)) => by_wall.row(vec![
+                        format!("{target:e}"),
+                        label.clone(),
+                        format!("{x:.3e}"),
+                        format!("{wall:.3}"),
+                        next(1),
+                    ]),
+                    None => by_wall.row(vec![
+                        format!("{target:e}"),
+                        "no scheme of the study reaches it".into(),
+                        String::new(),
+                        String::new(),
+                        String::new(),
+                    ]),
+                }
+            }
+            md.push_str(&by_wall.markdown());
             md.push('\n');
         }
     }

@@ -41,6 +41,33 @@ impl SecondOrderSystem for Leading<'_, '_, '_> {
         self.run.check_state(t, q, v)
     }
 
+    fn splits_rate_forces(&self) -> Result<(), String> {
+        self.run.splits_rate_forces()
+    }
+
+    fn set_rate_forces(&mut self, included: bool) {
+        self.run.set_rate_forces(included);
+    }
+
+    fn relax_rate_forces(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &mut [f64],
+        h: f64,
+        closes_step: bool,
+    ) -> Result<(), String> {
+        self.run.relax_rate_forces(t, q, v, h, closes_step)
+    }
+
+    fn forget_rate_estimate(&mut self) {
+        self.run.forget_rate_estimate();
+    }
+
+    fn fastest_period_without_rate_forces(&self) -> Option<f64> {
+        self.run.fastest_period_without_rate_forces()
+    }
+
     fn begin_step(&mut self, t: f64, h: f64) {
         self.run.begin_step(t, h);
     }

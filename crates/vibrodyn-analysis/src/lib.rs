@@ -47,7 +47,7 @@ pub use tune::{
     TUNE_SCAN_POINTS,
 };
 pub use warnings::{
-    result_warnings, sampling_warning, step_limit_s, step_warning, Warning,
+    result_warnings, sampling_warning, split_step_limit_s, step_limit_s, step_warning, Warning,
     POWER_BALANCE_TOLERANCE, QUADRATURE_TOLERANCE,
 };
 pub use watcher::StepWatcher;

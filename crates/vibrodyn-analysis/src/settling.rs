@@ -247,6 +247,33 @@ impl SecondOrderSystem for Settling<'_, '_> {
         self.inner.check_state(t, q, v)
     }
 
+    fn splits_rate_forces(&self) -> Result<(), String> {
+        self.inner.splits_rate_forces()
+    }
+
+    fn set_rate_forces(&mut self, included: bool) {
+        self.inner.set_rate_forces(included);
+    }
+
+    fn relax_rate_forces(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &mut [f64],
+        h: f64,
+        closes_step: bool,
+    ) -> Result<(), String> {
+        self.inner.relax_rate_forces(t, q, v, h, closes_step)
+    }
+
+    fn forget_rate_estimate(&mut self) {
+        self.inner.forget_rate_estimate();
+    }
+
+    fn fastest_period_without_rate_forces(&self) -> Option<f64> {
+        self.inner.fastest_period_without_rate_forces()
+    }
+
     fn begin_step(&mut self, t: f64, h: f64) {
         self.inner.begin_step(t, h);
     }

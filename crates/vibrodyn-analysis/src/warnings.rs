@@ -179,17 +179,30 @@ pub fn sampling_warning(
 /// The explicit step limit of `machine`: its fastest period over pi, if it reports one.
 pub fn step_limit_s(machine: &CompiledMachine) -> Option<f64> {
     use vibrodyn_integrate::SecondOrderSystem;
-    machine
-        .system()
-        .fastest_period()
+    over_pi(machine.system().fastest_period())
+}
+
+/// The step limit of the explicit part of the splitting scheme on `machine`: its fastest
+/// period without the rates of the forces its feeds split off, over pi.
+pub fn split_step_limit_s(machine: &CompiledMachine) -> Option<f64> {
+    over_pi(machine.system().fastest_split_period())
+}
+
+fn over_pi(period_s: Option<f64>) -> Option<f64> {
+    period_s
         .filter(|p| p.is_finite() && *p > 0.0)
         .map(|p| p / std::f64::consts::PI)
 }
 
-/// The warning for an explicit fixed-step `scheme` beyond `machine`'s step limit, if any.
+/// The warning for an explicit fixed-step `scheme` beyond `machine`'s step limit, if any (for
+/// `split_rk4`, the limit of its explicit part).
 pub fn step_warning(machine: &CompiledMachine, scheme: &Scheme) -> Option<Warning> {
     let step_s = scheme.step_s()?;
-    let limit_s = step_limit_s(machine)?;
+    let limit_s = if matches!(scheme, Scheme::SplitRk4(_)) {
+        split_step_limit_s(machine)?
+    } else {
+        step_limit_s(machine)?
+    };
     (scheme.is_explicit() && step_s > limit_s).then(|| Warning::StepBeyondLimit {
         scheme: scheme.name().to_string(),
         step_s,

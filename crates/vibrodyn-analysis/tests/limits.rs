@@ -102,6 +102,24 @@ fn a_step_beyond_the_stability_limit_is_flagged() {
         .parse()
         .unwrap();
     assert!(vibrodyn_analysis::step_warning(&m, &implicit).is_none());
+    // The splitting scheme's explicit part sees the elastic contacts only, not the rates of the
+    // regularisations it solves implicitly: a longer limit, checked in its turn.
+    let split = vibrodyn_analysis::split_step_limit_s(&m).expect("the columns' elastic period");
+    assert!(
+        split > 4.0 * limit,
+        "split limit {split:e} s, explicit {limit:e} s"
+    );
+    let within: vibrodyn_integrate::Scheme = format!("split_rk4:step_s={:e}", 0.5 * split)
+        .parse()
+        .unwrap();
+    assert!(vibrodyn_analysis::step_warning(&m, &within).is_none());
+    let beyond: vibrodyn_integrate::Scheme = format!("split_rk4:step_s={:e}", 2.0 * split)
+        .parse()
+        .unwrap();
+    assert!(matches!(
+        vibrodyn_analysis::step_warning(&m, &beyond),
+        Some(Warning::StepBeyondLimit { .. })
+    ));
 }
 
 /// An adaptive scheme whose long, uneven steps are measured too far apart is flagged, with an

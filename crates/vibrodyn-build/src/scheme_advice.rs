@@ -41,6 +41,10 @@ pub struct SchemeAdvice {
     pub scheme: String,
     /// Why, in a few words.
     pub reason: String,
+    /// The scheme this feed needs when another feed of the machine advises a different scheme
+    /// (`None`: the same as [`SchemeAdvice::scheme`]): a feed advised a scheme that needs every
+    /// feed's cooperation (`split_rk4`) states the plain scheme that holds for it as well.
+    pub alongside: Option<String>,
 }
 
 impl SchemeAdvice {
@@ -52,6 +56,7 @@ impl SchemeAdvice {
             reason: format!(
                 "feed model `{model}` states no scheme of its own: the library default"
             ),
+            alongside: None,
         }
     }
 
@@ -86,12 +91,14 @@ impl SchemeAdvice {
                     mode.map_or("none".into(), |w| format!("{w:.1} rad/s")),
                     excitation.map_or("none".into(), |w| format!("{w:.1} rad/s")),
                 ),
+                alongside: None,
             },
             None => SchemeAdvice {
                 scheme: MACHINE_SCHEME.into(),
                 reason: "no feed with dynamics of its own, and the machine's time scales are \
                          unknown (no elastic mode or excitation frequency found)"
                     .into(),
+                alongside: None,
             },
         }
     }
@@ -110,7 +117,8 @@ impl SchemeAdvice {
 /// The scheme advised for `machine`: among its feeds' advice (feeds of models that `registry`
 /// does not know are skipped; compiling reports them), the one with the smallest fixed step, the
 /// first on a tie, its reason naming the feed; [`SchemeAdvice::machine_alone`] when no feed
-/// advises one.
+/// advises one. When the feeds advise schemes of different names, each takes its
+/// [`SchemeAdvice::alongside`] scheme first.
 pub fn advise_scheme(machine: &MachineDescription, registry: &Registry) -> SchemeAdvice {
     advise_scheme_up_to(machine, registry, None)
 }
@@ -122,17 +130,27 @@ pub fn advise_scheme_up_to(
     registry: &Registry,
     top_speed_rad_s: Option<f64>,
 ) -> SchemeAdvice {
+    let advised: Vec<(&str, SchemeAdvice)> = machine
+        .feeds
+        .iter()
+        .filter_map(|feed| {
+            let builder = registry.feed(&feed.model)?;
+            FeedBuilder::advised_scheme(builder, feed).map(|a| (feed.name.as_str(), a))
+        })
+        .collect();
+    let name = |a: &SchemeAdvice| a.scheme.split(':').next().unwrap_or("").to_string();
+    let mixed = advised.windows(2).any(|w| name(&w[0].1) != name(&w[1].1));
     let mut best: Option<SchemeAdvice> = None;
-    for feed in &machine.feeds {
-        let Some(builder) = registry.feed(&feed.model) else {
-            continue;
-        };
-        let Some(advice) = FeedBuilder::advised_scheme(builder, feed) else {
-            continue;
-        };
+    for (feed, mut advice) in advised {
+        if mixed {
+            if let Some(plain) = advice.alongside.take() {
+                advice.reason = format!("{} (with the other feeds: {plain})", advice.reason);
+                advice.scheme = plain;
+            }
+        }
         if best.as_ref().is_none_or(|b| advice.step_s() < b.step_s()) {
             best = Some(SchemeAdvice {
-                reason: format!("feed `{}`: {}", feed.name, advice.reason),
+                reason: format!("feed `{feed}`: {}", advice.reason),
                 ..advice
             });
         }

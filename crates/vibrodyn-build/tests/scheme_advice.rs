@@ -60,12 +60,20 @@ fn a_machine_of_unknown_time_scales_keeps_the_conservative_step_with_or_without_
 fn each_feed_model_gives_its_measured_scheme_and_the_finest_wins() {
     let r = Registry::standard();
     let (scheme, reason) = advice(&[COLUMNS], r);
-    assert_eq!(scheme, "rk4:step_s=1.25e-5");
+    assert_eq!(scheme, "split_rk4:step_s=2e-4");
     assert!(reason.starts_with("feed `columns`"), "{reason}");
     assert_eq!(advice(&[BED], r).0, "velocity_verlet:step_s=2e-5");
-    // Both: the smaller step, in either order.
+    // Both: the splitting scheme needs every feed to split, so the columns take their plain
+    // scheme beside the bed; then the smaller step, in either order.
     assert_eq!(advice(&[BED, COLUMNS], r).0, "rk4:step_s=1.25e-5");
     assert_eq!(advice(&[COLUMNS, BED], r).0, "rk4:step_s=1.25e-5");
+    assert!(advice(&[COLUMNS, BED], r)
+        .1
+        .contains("with the other feeds"));
+    // Two column feeds agree: the splitting scheme.
+    let second = COLUMNS.replace("name = \"columns\"", "name = \"more\"");
+    assert_ne!(second, COLUMNS, "the second feed has its own name");
+    assert_eq!(advice(&[COLUMNS, &second], r).0, "split_rk4:step_s=2e-4");
     // A bed without a usable step: the library default (the build reports the key).
     let bad = BED.replace("time_step_s = 2.0e-5", "time_step_s = \"fast\"");
     assert_eq!(advice(&[&bad], r).0, DEFAULT_SCHEME);

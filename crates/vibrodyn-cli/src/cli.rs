@@ -180,7 +180,7 @@ pub struct ControlArgs {
 pub struct SteadyArgs {
     /// Integration scheme, e.g. `rk4:step_s=2.5e-5`, `rkc:step_s=3.5e-5,stages=3` (the validation
     /// sweep's) or `velocity_verlet:step_s=2.5e-5` (default: the scheme advised for the
-    /// description's feeds, printed at the start: `rk4:step_s=1.25e-5` for layered columns,
+    /// description's feeds, printed at the start: `split_rk4:step_s=2e-4` for layered columns,
     /// velocity Verlet at the bed's `time_step_s` for a particle bed, for the machine alone or
     /// with an added mass RK4 at a step that resolves its fastest mode and the command's top
     /// speed; docs/integrators.md, "Which scheme for which feed model").

@@ -52,7 +52,7 @@ fn the_advised_scheme_is_the_default_and_is_said() {
     let (_, scheme) = run("fig5/feeder_no_feed.toml", &["--synchronous-speed", "400"]);
     assert_eq!(scheme, machine_scheme(400.0));
     let (stderr, scheme) = run("feeder_frahm.toml", &[]);
-    assert_eq!(scheme, "rk4:step_s=1.25e-5");
+    assert_eq!(scheme, "split_rk4:step_s=2e-4");
     assert!(stderr.contains("feed `feed`: layered columns"), "{stderr}");
 }
 

@@ -183,8 +183,9 @@ fn history_pictures_and_animation() {
         "6",
         "--history",
         s(&history),
+        // Every other sample: the advised scheme's step (2e-4 s) makes few steps in 0.5 s.
         "--history-every",
-        "20",
+        "2",
     ]);
     let (header, rows) = rows(&history);
     assert_eq!(header[0], "t_s");

@@ -23,8 +23,11 @@
 //! on the host is `s` times the nominal one: contact frequencies and static overlaps do not depend
 //! on the mass, and a near-empty bed stays as easy to integrate as the full one.
 
+use crate::column_relax::{ColumnWork, FrozenColumn, Piece, RateLaws};
 use crate::{CoordinateKind, FeedModel, FeedPower, HostLoad, HostState};
-use vibrodyn_contact::{ContactForce, ContactParameters, ContactState, NormalContactLaw};
+use vibrodyn_contact::{
+    ContactForce, ContactParameters, ContactState, NormalContactLaw, NormalLaw,
+};
 
 /// Columns of stacked layers on a host's working surface.
 #[derive(Debug, Clone)]
@@ -39,6 +42,21 @@ pub struct LayeredColumns {
     profile: Option<MassProfile>,
     /// `m(t) / m_nominal` at the last evaluated time (1 without a profile).
     scale: f64,
+    /// Whether [`FeedModel::evaluate`] includes the rate-dependent contact forces.
+    rate_forces: bool,
+    /// A column frozen for [`FeedModel::relax_rate_forces`], and its solver's buffers.
+    frozen: FrozenColumn,
+    relax_work: ColumnWork,
+    /// Per layer, the pieces of its contact's clamps at the last relaxation (the next one's
+    /// guess).
+    relax_pieces: Vec<[Piece; 2]>,
+    /// Per layer, the carried estimate `[normal, friction]` of its contact's rate-dependent
+    /// forces, N (`FeedModel::relax_rate_forces`).
+    rate_estimate: Vec<[f64; 2]>,
+    /// Per layer, its contact's impulse `[normal, friction]` (N s) in the relaxations of the
+    /// current step so far, and their duration (s).
+    step_impulse: Vec<[f64; 2]>,
+    step_relaxed_s: f64,
 }
 
 /// A feed mass that changes in time, kg: piecewise linear through `(t_s, mass_kg)` points,
@@ -140,6 +158,13 @@ impl LayeredColumns {
             states: vec![ContactState::default(); n],
             profile: None,
             scale: 1.0,
+            rate_forces: true,
+            frozen: FrozenColumn::default(),
+            relax_work: ColumnWork::default(),
+            relax_pieces: vec![[0; 2]; n],
+            rate_estimate: vec![[0.0; 2]; n],
+            step_impulse: vec![[0.0; 2]; n],
+            step_relaxed_s: 0.0,
         }
     }
 
@@ -247,14 +272,21 @@ impl LayeredColumns {
             * g
     }
 
-    /// Visits every contact at `(host, q, v)`, bottom up, column by column.
+    /// Visits every contact at `(host, q, v)`, bottom up, column by column; without `rate`,
+    /// each contact's force is the rate-independent mean of eq. (7)'s branches alone (no
+    /// friction), the part the splitting scheme integrates explicitly.
     fn contacts(
         &mut self,
         host: &HostState,
         q: &[f64],
         v: &[f64],
+        rate: bool,
         mut visit: impl FnMut(&Contact),
     ) {
+        let mean_law = match (&self.contact.normal, rate) {
+            (NormalLaw::HertzStajerman(h), false) => Some(*h),
+            _ => None,
+        };
         let (s, c) = host.angle_rad.sin_cos();
         let w = host.angular_velocity_rad_s;
         for k in 0..self.columns_x_m.len() {
@@ -270,9 +302,25 @@ impl LayeredColumns {
                     let b = i - 1;
                     (q[2 * b + 1] - y, v[2 * b + 1] - vy, vx - v[2 * b], Some(b))
                 };
-                let force =
-                    self.contact
-                        .evaluate(overlap, overlap_rate, slip, 0.0, &mut self.states[i]);
+                let force = match &mean_law {
+                    Some(h) => {
+                        // The mean branch and, touching, the carried estimate of the rest.
+                        let mean = h.branch_split(overlap).0;
+                        let [normal, friction] = if mean > 0.0 {
+                            self.rate_estimate[i]
+                        } else {
+                            [0.0; 2]
+                        };
+                        ContactForce {
+                            normal: mean + normal,
+                            tangential: friction,
+                        }
+                    }
+                    None => {
+                        self.contact
+                            .evaluate(overlap, overlap_rate, slip, 0.0, &mut self.states[i])
+                    }
+                };
                 visit(&Contact {
                     upper: i,
                     lower,
@@ -310,6 +358,123 @@ impl FeedModel for LayeredColumns {
         self.scale = profile.mass_kg(0.0) / self.nominal_mass_kg();
         self.profile = Some(profile);
         Ok(())
+    }
+
+    fn splits_rate_forces(&self) -> Result<(), String> {
+        RateLaws::of(&self.contact)
+            .map(|_| ())
+            .map_err(|why| format!("feed `{}`: {why}", self.name))
+    }
+
+    fn set_rate_forces(&mut self, included: bool) {
+        self.rate_forces = included;
+    }
+
+    /// Column by column (module `column_relax`): the bottom contact's frozen host point moves
+    /// with the host's velocity at `t`; the impulse goes to the host at that point. The carried
+    /// estimate of each contact is the mean of its rate-dependent force over the last step (the
+    /// estimate the explicit part applied plus the relaxations' impulses over the step's
+    /// length), so that a stuck layer is held in the explicit part too instead of drifting by
+    /// the drive over each step before the relaxation stops it again; a contact out of touch at
+    /// the end of a step carries none.
+    fn relax_rate_forces(
+        &mut self,
+        t: f64,
+        host: &HostState,
+        q: &[f64],
+        v: &mut [f64],
+        h: f64,
+        closes_step: bool,
+    ) -> Result<HostLoad, String> {
+        let laws = RateLaws::of(&self.contact)?;
+        let NormalLaw::HertzStajerman(law) = self.contact.normal else {
+            return Err("the columns' split needs the hertz_stajerman normal law".into());
+        };
+        let (s, c) = host.angle_rad.sin_cos();
+        let w = host.angular_velocity_rad_s;
+        let layers = self.layers;
+        let mut frozen = std::mem::take(&mut self.frozen);
+        let mut work = std::mem::take(&mut self.relax_work);
+        frozen.split.resize(layers, (0.0, 0.0));
+        frozen.mass_kg.resize(layers, 0.0);
+        frozen.estimate.resize(layers, [0.0; 2]);
+        frozen.cos_sin = (c, s);
+        if !closes_step {
+            // A step opens: its impulses start from nothing.
+            self.step_impulse.iter_mut().for_each(|e| *e = [0.0; 2]);
+            self.step_relaxed_s = 0.0;
+        }
+        self.step_relaxed_s += h;
+        let mut load = HostLoad::default();
+        let mut result = Ok(());
+        for k in 0..self.columns_x_m.len() {
+            let (p, pv) = host.point_with_sin_cos(s, c, [self.columns_x_m[k], self.surface_y_m]);
+            let first = k * layers;
+            for j in 0..layers {
+                let i = first + j;
+                let y = q[2 * i + 1];
+                let overlap = if j == 0 {
+                    c * (p[1] - y)
+                } else {
+                    q[2 * i - 1] - y
+                };
+                frozen.split[j] = law.branch_split(overlap);
+                frozen.mass_kg[j] = self.layer_mass_kg[i];
+                // The explicit part applied the estimate only to touching contacts.
+                frozen.estimate[j] = if frozen.split[j].0 > 0.0 {
+                    self.rate_estimate[i]
+                } else {
+                    [0.0; 2]
+                };
+            }
+            let gap = p[1] - q[2 * first + 1];
+            frozen.rate_offset = c * pv[1] - s * w * gap;
+            frozen.slip_offset = c * pv[0] + s * pv[1];
+            let rows = 2 * first..2 * (first + layers);
+            let pieces = &mut self.relax_pieces[first..first + layers];
+            let impulses = &mut self.step_impulse[first..first + layers];
+            match frozen.relax(&laws, &mut v[rows], h, pieces, impulses, &mut work) {
+                Ok(impulse) => {
+                    let m = impulse.momentum;
+                    load.add_force_at(host.position_m, p, [-m[0], -m[1]]);
+                    load.torque_n_m += impulse.normal * s * gap;
+                    if closes_step {
+                        for j in 0..layers {
+                            let i = first + j;
+                            self.rate_estimate[i] = if frozen.split[j].0 > 0.0 {
+                                let [n, f] = self.step_impulse[i];
+                                let [n0, f0] = frozen.estimate[j];
+                                [n0 + n / self.step_relaxed_s, f0 + f / self.step_relaxed_s]
+                            } else {
+                                [0.0; 2]
+                            };
+                        }
+                    }
+                }
+                Err(why) => {
+                    result = Err(format!(
+                        "feed `{}`, column {k}, t = {t} s: {why}",
+                        self.name
+                    ));
+                    break;
+                }
+            }
+        }
+        self.frozen = frozen;
+        self.relax_work = work;
+        result?;
+        let scale = self.mass_scale(t);
+        load.force_n[0] *= scale;
+        load.force_n[1] *= scale;
+        load.torque_n_m *= scale;
+        Ok(load)
+    }
+
+    /// Also forgets the pieces guessed from the last solve, so that a run is a function of its
+    /// start alone, to the bit.
+    fn forget_rate_estimate(&mut self) {
+        self.rate_estimate.iter_mut().for_each(|e| *e = [0.0; 2]);
+        self.relax_pieces.iter_mut().for_each(|p| *p = [0; 2]);
     }
 
     fn coordinate_name(&self, i: usize) -> String {
@@ -356,7 +521,8 @@ impl FeedModel for LayeredColumns {
         let (s, c) = host.angle_rad.sin_cos();
         let centre = host.position_m;
         let mut load = HostLoad::default();
-        self.contacts(host, q, v, |ct| {
+        let rate = self.rate_forces;
+        self.contacts(host, q, v, rate, |ct| {
             let (fn_, ft) = (ct.force.normal, ct.force.tangential);
             let u = ct.upper;
             match ct.lower {
@@ -395,7 +561,7 @@ impl FeedModel for LayeredColumns {
 
     fn power(&mut self, host: &HostState, q: &[f64], v: &[f64]) -> FeedPower {
         let mut p = FeedPower::default();
-        self.contacts(host, q, v, |ct| {
+        self.contacts(host, q, v, true, |ct| {
             p.contact_w += ct.force.normal * ct.overlap_rate;
             p.friction_w -= ct.force.tangential * ct.slip;
         });
@@ -445,7 +611,20 @@ impl FeedModel for LayeredColumns {
     /// `mu W / (v_eps m)` and the regularised branch switch of eq. (7), `(1 - R^2) W / (2 v_r m)`
     /// (these, not the elastic contact, limit explicit steps of the loaded feeder).
     fn fastest_period_s(&self, gravity_m_per_s2: [f64; 2]) -> Option<f64> {
-        use vibrodyn_contact::{NormalLaw, TangentialLaw};
+        self.fastest_period(gravity_m_per_s2, true)
+    }
+
+    /// The elastic contact period alone: the two regularised rates are the split-off part.
+    fn fastest_period_without_rate_forces_s(&self, gravity_m_per_s2: [f64; 2]) -> Option<f64> {
+        self.fastest_period(gravity_m_per_s2, false)
+    }
+}
+
+impl LayeredColumns {
+    /// The shortest elastic contact period and, with `rates`, the periods `2 pi / rate` of the
+    /// two regularised laws (see [`FeedModel::fastest_period_s`]).
+    fn fastest_period(&self, gravity_m_per_s2: [f64; 2], rates: bool) -> Option<f64> {
+        use vibrodyn_contact::TangentialLaw;
         let g = gravity_m_per_s2[0].hypot(gravity_m_per_s2[1]);
         let two_pi = 2.0 * std::f64::consts::PI;
         let mut best: Option<f64> = None;
@@ -462,6 +641,9 @@ impl FeedModel for LayeredColumns {
                 let stiffness = self.contact.normal.tangent_stiffness(delta);
                 if stiffness > 0.0 {
                     keep(two_pi * (m / stiffness).sqrt());
+                }
+                if !rates {
+                    continue;
                 }
                 if let TangentialLaw::RegularisedCoulomb(f) = &self.contact.tangential {
                     keep(two_pi / f.regularisation_rate(w, m));

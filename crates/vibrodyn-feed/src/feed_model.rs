@@ -181,6 +181,48 @@ pub trait FeedModel: std::fmt::Debug + Send {
         let _ = (t, host, q, v);
     }
 
+    /// Whether the model splits its stiff rate-dependent contact forces from the rest, for the
+    /// splitting scheme `split_rk4` (docs/integrators.md): `Ok` if
+    /// [`FeedModel::set_rate_forces`] and [`FeedModel::relax_rate_forces`] do so, `Err(why not)`
+    /// otherwise. Default: `Err`.
+    fn splits_rate_forces(&self) -> Result<(), String> {
+        Err(format!(
+            "feed `{}` offers no split of its rate-dependent contact forces",
+            self.name()
+        ))
+    }
+
+    /// Leaves the rate-dependent contact forces out of [`FeedModel::evaluate`] (`false`) or puts
+    /// them back (`true`, the default state). Default: nothing.
+    fn set_rate_forces(&mut self, included: bool) {
+        let _ = included;
+    }
+
+    /// Advances the feed's velocities `v` by the rate-dependent contact forces over `h`
+    /// seconds, positions and host motion frozen at `t` (an implicit solve: these forces are
+    /// stiff), and returns the impulse the host receives meanwhile (`force_n` in N s,
+    /// `torque_n_m` in N m s). A model may carry an estimate of these forces, applied in
+    /// [`FeedModel::evaluate`] while they are left out and subtracted here; it may renew it
+    /// only when `closes_step` (the contract of
+    /// `vibrodyn_integrate::SecondOrderSystem::relax_rate_forces`). Default: nothing, no
+    /// impulse.
+    fn relax_rate_forces(
+        &mut self,
+        t: f64,
+        host: &HostState,
+        q: &[f64],
+        v: &mut [f64],
+        h: f64,
+        closes_step: bool,
+    ) -> Result<HostLoad, String> {
+        let _ = (t, host, q, v, h, closes_step);
+        Ok(HostLoad::default())
+    }
+
+    /// Forgets the estimate [`FeedModel::relax_rate_forces`] carries (at the start of a run).
+    /// Default: nothing.
+    fn forget_rate_estimate(&mut self) {}
+
     /// Takes over the history `leader` carries between steps (its committed state, before the
     /// step being accepted is committed), without evaluating anything: for a measuring copy of
     /// a run, which then measures the accepted state exactly as the run's own feed would. Returns
@@ -233,6 +275,13 @@ pub trait FeedModel: std::fmt::Debug + Send {
     fn fastest_period_s(&self, gravity_m_per_s2: [f64; 2]) -> Option<f64> {
         let _ = gravity_m_per_s2;
         None
+    }
+
+    /// The shortest period the explicit part of the splitting scheme `split_rk4` sees: that of
+    /// [`FeedModel::fastest_period_s`] without the rates of the forces the model splits off
+    /// ([`FeedModel::splits_rate_forces`]). Default: [`FeedModel::fastest_period_s`].
+    fn fastest_period_without_rate_forces_s(&self, gravity_m_per_s2: [f64; 2]) -> Option<f64> {
+        self.fastest_period_s(gravity_m_per_s2)
     }
 }
 

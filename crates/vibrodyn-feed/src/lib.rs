@@ -12,6 +12,7 @@
 //! Which feed a machine description asks for is decided by the compile layer (`vibrodyn-build`).
 #![warn(missing_docs)]
 
+mod column_relax;
 mod columns;
 mod feed_model;
 

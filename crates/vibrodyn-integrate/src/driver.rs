@@ -12,6 +12,7 @@ use crate::options::RunOptions;
 use crate::rk4::Rk4;
 use crate::rkc::Rkc;
 use crate::scheme::Scheme;
+use crate::split_rk4::SplitRk4;
 use crate::state::State;
 use crate::stats::Stats;
 use crate::stepper::FixedStepScheme;
@@ -43,6 +44,7 @@ enum Engine {
     VelocityVerlet(VelocityVerlet),
     Dopri5(Box<Dopri5>),
     HhtAlpha(Box<HhtAlpha>),
+    SplitRk4(SplitRk4),
 }
 
 impl FixedStepScheme for Engine {
@@ -61,6 +63,7 @@ impl FixedStepScheme for Engine {
             Engine::SymplecticEuler(s) => s.step(system, t, h, q, v, stats),
             Engine::VelocityVerlet(s) => s.step(system, t, h, q, v, stats),
             Engine::HhtAlpha(s) => s.step(system, t, h, q, v, stats),
+            Engine::SplitRk4(s) => s.step(system, t, h, q, v, stats),
             Engine::Dopri5(_) => unreachable!("dopri5 is driven adaptively"),
         }
     }
@@ -72,6 +75,7 @@ impl FixedStepScheme for Engine {
             Engine::SymplecticEuler(s) => s.reset(),
             Engine::VelocityVerlet(s) => s.reset(),
             Engine::HhtAlpha(s) => s.reset(),
+            Engine::SplitRk4(s) => s.reset(),
             Engine::Dopri5(s) => s.reset(),
         }
     }
@@ -136,6 +140,7 @@ impl Integrator {
             Scheme::VelocityVerlet(_) => Engine::VelocityVerlet(VelocityVerlet::new(dof)),
             Scheme::Dopri5(c) => Engine::Dopri5(Box::new(Dopri5::new(*c, 2 * dof))),
             Scheme::HhtAlpha(c) => Engine::HhtAlpha(Box::new(HhtAlpha::new(c, dof))),
+            Scheme::SplitRk4(_) => Engine::SplitRk4(SplitRk4::new(dof)),
         };
         Ok(Self {
             scheme,
@@ -191,6 +196,14 @@ impl Integrator {
         S: SecondOrderSystem + ?Sized,
         O: Observer + ?Sized,
     {
+        if matches!(self.scheme, Scheme::SplitRk4(_)) {
+            system
+                .splits_rate_forces()
+                .map_err(|why| IntegrationError::Unsupported {
+                    scheme: self.scheme.name(),
+                    why,
+                })?;
+        }
         let body = match &mut self.engine {
             Engine::Dopri5(dp) => Loop::Adaptive(dp),
             engine => Loop::Fixed(
@@ -364,6 +377,9 @@ impl Work {
             .map(|dt| (dt / h).round().max(1.0) as u64)
             .unwrap_or(1);
         let (name, explicit) = (info.name, info.explicit);
+        // The splitting scheme's explicit part does not see the rates of the forces split off.
+        let split_period =
+            (name == "split_rk4").then(|| system.fastest_period_without_rate_forces());
         let tol = ctx.options.event_time_tol_s;
         for k in 1..=n_steps {
             let t_a = ctx.t0 + (k - 1) as f64 * h;
@@ -392,7 +408,9 @@ impl Work {
                 }
             }
             ctx.stats.steps += 1;
-            self.check_after_step(system, t_b, |p| fixed_step_hint(name, h, p, explicit))?;
+            self.check_after_step(system, t_b, |p| {
+                fixed_step_hint(name, h, split_period.unwrap_or(p), explicit)
+            })?;
             let (q, v) = self.y.split_at(n);
             system.accept_step(t_b, q, v);
             if let Some(ev) = ctx.events.as_mut() {

@@ -43,7 +43,7 @@ pub enum ConfigError {
 }
 
 /// Why a single step of a scheme failed (converted to [`IntegrationError`] by the driver).
-#[derive(Debug, Clone, Copy, PartialEq, Error)]
+#[derive(Debug, Clone, PartialEq, Error)]
 pub enum StepFailure {
     /// Newton iterations did not converge.
     #[error("Newton iteration did not converge after {iterations} iterations (last scaled increment {increment:e})")]
@@ -56,6 +56,9 @@ pub enum StepFailure {
     /// The Newton matrix is numerically singular.
     #[error("singular Newton matrix")]
     SingularMatrix,
+    /// The system's implicit solve of its rate-dependent forces failed (`split_rk4`).
+    #[error("{0}")]
+    Relaxation(String),
 }
 
 /// Failure of an integration run. On any error the caller's state holds the
@@ -136,6 +139,14 @@ pub enum IntegrationError {
         step_s: f64,
         /// What went wrong.
         failure: StepFailure,
+    },
+    /// The scheme needs something of the system that it does not offer.
+    #[error("scheme {scheme} cannot run this system: {why}")]
+    Unsupported {
+        /// The scheme's name.
+        scheme: &'static str,
+        /// What the system lacks.
+        why: String,
     },
     /// `max_steps` exhausted before `t_end`.
     #[error("maximum number of steps ({max_steps}) reached at t = {time_s} s")]

@@ -44,6 +44,7 @@ mod options;
 pub mod rk4;
 pub mod rkc;
 mod scheme;
+pub mod split_rk4;
 mod state;
 mod stats;
 mod stepper;
@@ -67,6 +68,7 @@ pub use rkc::Rkc;
 pub use scheme::{
     Dopri5Config, FixedStepConfig, HhtAlphaConfig, RkcConfig, Scheme, DEFAULT_SCHEME,
 };
+pub use split_rk4::SplitRk4;
 pub use state::State;
 pub use stats::Stats;
 pub use std::ops::ControlFlow;

@@ -192,6 +192,9 @@ pub enum Scheme {
     Dopri5(Dopri5Config),
     /// Implicit HHT-alpha (Hilber–Hughes–Taylor) with Newton iterations.
     HhtAlpha(HhtAlphaConfig),
+    /// Strang splitting ([`crate::split_rk4`]): the system's stiff rate-dependent forces solved
+    /// implicitly by the system in two half steps around an RK4 step of the rest.
+    SplitRk4(FixedStepConfig),
 }
 
 /// Unvalidated mirror of [`Scheme`] used for deserialization.
@@ -204,6 +207,7 @@ enum RawScheme {
     VelocityVerlet(FixedStepConfig),
     Dopri5(Dopri5Config),
     HhtAlpha(HhtAlphaConfig),
+    SplitRk4(FixedStepConfig),
 }
 
 impl TryFrom<RawScheme> for Scheme {
@@ -216,6 +220,7 @@ impl TryFrom<RawScheme> for Scheme {
             RawScheme::VelocityVerlet(c) => Scheme::VelocityVerlet(c),
             RawScheme::Dopri5(c) => Scheme::Dopri5(c),
             RawScheme::HhtAlpha(c) => Scheme::HhtAlpha(c),
+            RawScheme::SplitRk4(c) => Scheme::SplitRk4(c),
         };
         s.validate()?;
         Ok(s)
@@ -411,13 +416,14 @@ impl HhtAlphaConfig {
 
 impl Scheme {
     /// All scheme names, as used in configs and on the command line.
-    pub const NAMES: [&'static str; 6] = [
+    pub const NAMES: [&'static str; 7] = [
         "rk4",
         "rkc",
         "symplectic_euler",
         "velocity_verlet",
         "dopri5",
         "hht_alpha",
+        "split_rk4",
     ];
 
     /// The scheme with default parameters for a name.
@@ -429,6 +435,7 @@ impl Scheme {
             "velocity_verlet" => Scheme::VelocityVerlet(FixedStepConfig::default()),
             "dopri5" => Scheme::Dopri5(Dopri5Config::default()),
             "hht_alpha" => Scheme::HhtAlpha(HhtAlphaConfig::default()),
+            "split_rk4" => Scheme::SplitRk4(FixedStepConfig::default()),
             _ => {
                 return Err(ConfigError::UnknownScheme {
                     name: name.to_string(),
@@ -446,15 +453,17 @@ impl Scheme {
             Scheme::VelocityVerlet(_) => "velocity_verlet",
             Scheme::Dopri5(_) => "dopri5",
             Scheme::HhtAlpha(_) => "hht_alpha",
+            Scheme::SplitRk4(_) => "split_rk4",
         }
     }
 
     /// Fixed step size, or `None` for the adaptive scheme.
     pub fn step_s(&self) -> Option<f64> {
         match self {
-            Scheme::Rk4(c) | Scheme::SymplecticEuler(c) | Scheme::VelocityVerlet(c) => {
-                Some(c.step_s)
-            }
+            Scheme::Rk4(c)
+            | Scheme::SymplecticEuler(c)
+            | Scheme::VelocityVerlet(c)
+            | Scheme::SplitRk4(c) => Some(c.step_s),
             Scheme::HhtAlpha(c) => Some(c.step_s),
             Scheme::Rkc(c) => Some(c.step_s),
             Scheme::Dopri5(_) => None,
@@ -469,7 +478,10 @@ impl Scheme {
     /// Checks every parameter; the error names the key and the rule.
     pub fn validate(&self) -> Result<(), ConfigError> {
         match self {
-            Scheme::Rk4(c) | Scheme::SymplecticEuler(c) | Scheme::VelocityVerlet(c) => c.validate(),
+            Scheme::Rk4(c)
+            | Scheme::SymplecticEuler(c)
+            | Scheme::VelocityVerlet(c)
+            | Scheme::SplitRk4(c) => c.validate(),
             Scheme::Dopri5(c) => c.validate(),
             Scheme::HhtAlpha(c) => c.validate(),
             Scheme::Rkc(c) => c.validate(),
@@ -485,6 +497,7 @@ impl Scheme {
             Scheme::VelocityVerlet(c) => c.set("velocity_verlet", key, value),
             Scheme::Dopri5(c) => c.set(key, value),
             Scheme::HhtAlpha(c) => c.set(key, value),
+            Scheme::SplitRk4(c) => c.set("split_rk4", key, value),
         }
     }
 }
@@ -513,9 +526,10 @@ impl fmt::Display for Scheme {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}:", self.name())?;
         match self {
-            Scheme::Rk4(c) | Scheme::SymplecticEuler(c) | Scheme::VelocityVerlet(c) => {
-                write!(f, "step_s={:e}", c.step_s)
-            }
+            Scheme::Rk4(c)
+            | Scheme::SymplecticEuler(c)
+            | Scheme::VelocityVerlet(c)
+            | Scheme::SplitRk4(c) => write!(f, "step_s={:e}", c.step_s),
             Scheme::Dopri5(c) => {
                 write!(
                     f,

@@ -58,10 +58,56 @@ pub trait SecondOrderSystem {
         let _ = (t, q, v);
     }
 
+    /// Whether the system splits off its stiff rate-dependent forces for the splitting scheme
+    /// `split_rk4` ([`crate::split_rk4`]): `Ok` if [`set_rate_forces`](Self::set_rate_forces)
+    /// and [`relax_rate_forces`](Self::relax_rate_forces) do so, `Err(why not)` otherwise.
+    /// Default: `Err`.
+    fn splits_rate_forces(&self) -> Result<(), String> {
+        Err("this system offers no split of its rate-dependent forces".into())
+    }
+
+    /// Leaves the stiff rate-dependent forces out of [`acceleration`](Self::acceleration)
+    /// (`false`) or puts them back (`true`, the state outside a splitting step). Default:
+    /// nothing.
+    fn set_rate_forces(&mut self, included: bool) {
+        let _ = included;
+    }
+
+    /// Advances `v` by the stiff rate-dependent forces over `h` seconds, `q` frozen at `t` (the
+    /// system solves this sub-problem itself, implicitly). A system may carry an estimate `F*`
+    /// of these forces from step to step, applied in the explicit part
+    /// ([`acceleration`](Self::acceleration) with the rate forces left out) and subtracted
+    /// here, so that the split sums to the full force whatever `F*` is; it may change `F*` only
+    /// when `closes_step` (the second relaxation of a step), so that `F*` is constant over each
+    /// step. Default: nothing.
+    fn relax_rate_forces(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &mut [f64],
+        h: f64,
+        closes_step: bool,
+    ) -> Result<(), String> {
+        let _ = (t, q, v, h, closes_step);
+        Ok(())
+    }
+
+    /// Forgets the carried estimate of [`relax_rate_forces`](Self::relax_rate_forces) (called
+    /// at the start of every run, so that a run does not depend on what the system did before).
+    /// Default: nothing.
+    fn forget_rate_estimate(&mut self) {}
+
     /// Shortest natural period of the system in seconds, if known (e.g.
     /// `2 pi sqrt(m_min / k_max)` for contacts). Quoted in divergence hints.
     fn fastest_period(&self) -> Option<f64> {
         None
+    }
+
+    /// The shortest period the explicit part of `split_rk4` sees: that of
+    /// [`fastest_period`](Self::fastest_period) without the rates of the forces the system
+    /// splits off. Quoted in that scheme's divergence hints. Default: `fastest_period`.
+    fn fastest_period_without_rate_forces(&self) -> Option<f64> {
+        self.fastest_period()
     }
 
     /// Jacobians `da/dq` and `da/dv` at `(t, q, v)`, where `a` is the

@@ -350,6 +350,11 @@ impl SecondOrderSystem for MachineSystem<'_> {
         self.model.dof()
     }
 
+    /// A machine alone has no stiff rate-dependent forces to split off: `split_rk4` is RK4.
+    fn splits_rate_forces(&self) -> Result<(), String> {
+        Ok(())
+    }
+
     fn acceleration(&mut self, t: f64, q: &[f64], v: &[f64], a_out: &mut [f64]) {
         if let Err(e) = self.dynamics.acceleration(self.model, t, q, v, a_out) {
             a_out.iter_mut().for_each(|x| *x = f64::NAN);

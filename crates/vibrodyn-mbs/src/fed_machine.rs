@@ -342,6 +342,69 @@ impl<'a> FedMachine<'a> {
         result
     }
 
+    /// The feeds' stiff rate-dependent contact forces over `h` seconds at frozen positions
+    /// ([`FeedModel::relax_rate_forces`]); the impulses they pass to their hosts change the
+    /// machine's velocities by `M^-1 J^T impulse`.
+    fn try_relax_rate_forces(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &mut [f64],
+        h: f64,
+        closes_step: bool,
+    ) -> Result<(), String> {
+        if self.feeds.is_empty() {
+            return Ok(());
+        }
+        let n = self.model.dof();
+        self.dynamics.update(self.model, t, &q[..n], &v[..n]);
+        let mut impulse = std::mem::take(&mut self.force);
+        impulse.iter_mut().for_each(|x| *x = 0.0);
+        let mut result = Ok(());
+        for at in &mut self.feeds {
+            let host = Self::host_state(&self.dynamics, at.host);
+            let r = at.offset..at.offset + at.feed.dof();
+            match at
+                .feed
+                .relax_rate_forces(t, &host, &q[r.clone()], &mut v[r], h, closes_step)
+            {
+                Ok(load) => {
+                    let kin = self.dynamics.kinematics();
+                    kin.add_point_force(at.host, [0.0, 0.0], load.force_n, &mut impulse);
+                    kin.add_torque(at.host, load.torque_n_m, &mut impulse);
+                }
+                Err(why) => {
+                    result = Err(why);
+                    break;
+                }
+            }
+        }
+        if result.is_ok() {
+            result = self
+                .dynamics
+                .solve_mass(self.model, t, &mut impulse)
+                .map_err(|e| e.to_string());
+        }
+        if result.is_ok() {
+            for (vi, dv) in v[..n].iter_mut().zip(&impulse) {
+                *vi += dv;
+            }
+        }
+        self.force = impulse;
+        result
+    }
+
+    /// The shortest period the explicit part of `split_rk4` sees: the feeds' fastest periods
+    /// without the rates of the forces they split off
+    /// ([`FeedModel::fastest_period_without_rate_forces_s`]), if any feed reports one.
+    pub fn fastest_split_period(&self) -> Option<f64> {
+        let g = self.model.gravity();
+        self.feeds
+            .iter()
+            .filter_map(|a| a.feed.fastest_period_without_rate_forces_s(g))
+            .reduce(f64::min)
+    }
+
     /// The machine's size `R = max(1 m, largest distance of a named body point from its body's
     /// centre of mass)`, m.
     fn size_m(&self) -> f64 {
@@ -380,6 +443,39 @@ impl SecondOrderSystem for FedMachine<'_> {
             a_out.iter_mut().for_each(|x| *x = f64::NAN);
             self.last_error = Some(e);
         }
+    }
+
+    fn splits_rate_forces(&self) -> Result<(), String> {
+        self.feeds
+            .iter()
+            .try_for_each(|a| a.feed.splits_rate_forces())
+    }
+
+    fn set_rate_forces(&mut self, included: bool) {
+        for a in &mut self.feeds {
+            a.feed.set_rate_forces(included);
+        }
+    }
+
+    fn relax_rate_forces(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &mut [f64],
+        h: f64,
+        closes_step: bool,
+    ) -> Result<(), String> {
+        self.try_relax_rate_forces(t, q, v, h, closes_step)
+    }
+
+    fn forget_rate_estimate(&mut self) {
+        for a in &mut self.feeds {
+            a.feed.forget_rate_estimate();
+        }
+    }
+
+    fn fastest_period_without_rate_forces(&self) -> Option<f64> {
+        self.fastest_split_period()
     }
 
     fn begin_step(&mut self, t: f64, h: f64) {

@@ -50,7 +50,7 @@ def test_steady_state_equals_the_command_line(cli, tmp_path):
     subprocess.run([cli, "run", example("feeder_frahm.toml"), *args, "--json", out], check=True)
     written = json.loads(out.read_text())
     # Both ran the scheme advised for layered columns (the command line records it).
-    assert written["scheme"] == "rk4:step_s=1.25e-5"
+    assert written["scheme"] == "split_rk4:step_s=2e-4"
     expected = written["steady_state"]
     got = vibrodyn.load(example("feeder_frahm.toml")).steady_state(
         max_time=1.2, min_time=0, window_periods=6, K=1.4

@@ -112,16 +112,19 @@ impl FeedBuilder for Columns {
         Ok(BuiltFeed::Model(Box::new(columns)))
     }
 
-    /// RK4 at 1.25e-5 s: the setting of `vibrodyn-bench feeder`'s settled table within 1 % of
-    /// the converged foundation force at both feed masses and both throws (the regularised
-    /// friction and branch switch of eq. 7 make every scheme first order there, so coarser
-    /// steps are outside 1 % at the lighter feed; docs/integrators.md).
+    /// The splitting scheme at 2e-4 s: the setting of `vibrodyn-bench feeder`'s settled table
+    /// within 1 % of the converged foundation force at both feed masses and both throws, at a
+    /// fifth of the instructions of the explicit settings near it (docs/integrators.md, "Which
+    /// scheme for which feed model"). It needs every feed to split its rate-dependent forces:
+    /// beside a feed advised another scheme, RK4 at 1.25e-5 s, the explicit setting measured
+    /// before it.
     fn advised_scheme(&self, _feed: &FeedDescription) -> Option<SchemeAdvice> {
         Some(SchemeAdvice {
-            scheme: "rk4:step_s=1.25e-5".into(),
+            scheme: "split_rk4:step_s=2e-4".into(),
             reason: "layered columns: the step within 1 % of the converged settled force at \
                      both feed masses and both throws (vibrodyn-bench feeder)"
                 .into(),
+            alongside: Some("rk4:step_s=1.25e-5".into()),
         })
     }
 }

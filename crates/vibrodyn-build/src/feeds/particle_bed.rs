@@ -109,6 +109,7 @@ impl FeedBuilder for ParticleBed {
                 scheme: format!("velocity_verlet:step_s={h:e}"),
                 reason: "particle bed: one evaluation of the bed per step, at its time_step_s"
                     .into(),
+                alongside: None,
             }),
             _ => Some(SchemeAdvice::unmeasured(self.model())),
         }

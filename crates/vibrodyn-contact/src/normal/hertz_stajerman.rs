@@ -70,6 +70,16 @@ impl HertzStajerman {
         }
     }
 
+    /// The law split into its rate-independent and rate-dependent parts at `overlap`:
+    /// `F = mean + swing * s(delta')` with `mean = (1 + R^2)/2 k_H delta^p`,
+    /// `swing = (1 - R^2)/2 k_H delta^p` and `s` the (regularised) sign of the rate; both 0 for
+    /// `delta <= 0`. Returns `(mean, swing)`, N.
+    pub fn branch_split(&self, overlap: f64) -> (f64, f64) {
+        let f = self.loading_force(overlap);
+        let r2 = self.restitution * self.restitution;
+        (0.5 * (1.0 + r2) * f, 0.5 * (1.0 - r2) * f)
+    }
+
     /// Peak overlap \[m\] of an impact of `mass` \[kg\] at `impact_velocity` \[m/s\] on a rigid surface.
     pub fn max_overlap(&self, mass: f64, impact_velocity: f64) -> f64 {
         analytic::max_overlap(mass, impact_velocity, self.k_h, self.p)

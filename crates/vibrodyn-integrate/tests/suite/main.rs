@@ -10,3 +10,4 @@ mod dopri5;
 mod energy;
 mod events;
 mod hht;
+mod split;
