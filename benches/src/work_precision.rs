@@ -109,6 +109,9 @@ impl Study {
     /// The sweeps of every scheme (steps in s, dopri5 tolerances with a scaled `atol`).
     pub fn sweeps(self) -> Vec<Sweep> {
         let p = |s: &str| -> Scheme { s.parse().expect("valid built-in scheme") };
+        // `n` steps from `hi`, each half the one before.
+        let halvings =
+            |hi: f64, n: usize| -> Vec<f64> { (0..n).map(|k| hi / 2f64.powi(k as i32)).collect() };
         let decades = |hi: f64, n: usize, per_decade: usize| -> Vec<f64> {
             (0..n)
                 .map(|k| hi * 10f64.powf(-(k as f64) / per_decade as f64))
@@ -173,9 +176,6 @@ impl Study {
             // near rest; the regularised friction and contact rate are stiffer (see
             // docs/integrators.md, section 8).
             Study::Feeder => {
-                let halvings = |hi: f64, n: usize| -> Vec<f64> {
-                    (0..n).map(|k| hi / 2f64.powi(k as i32)).collect()
-                };
                 vec![
                     Sweep::steps("rk4", p("rk4"), &halvings(2e-4, 7)),
                     Sweep::steps("split_rk4", p("split_rk4"), &halvings(4e-4, 7)),
@@ -197,9 +197,6 @@ impl Study {
             // The schemes of the stiff studies above that are not far behind: the explicit
             // ones with long stability (rk4, rkc) against the splitting scheme.
             Study::FeederStiff => {
-                let halvings = |hi: f64, n: usize| -> Vec<f64> {
-                    (0..n).map(|k| hi / 2f64.powi(k as i32)).collect()
-                };
                 vec![
                     Sweep::steps("rk4", p("rk4"), &halvings(1e-4, 7)),
                     Sweep::steps("split_rk4", p("split_rk4"), &halvings(4e-4, 6)),

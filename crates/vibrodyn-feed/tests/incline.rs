@@ -5,10 +5,8 @@
 
 mod common;
 
-use common::{column, contact, run, trough};
-use std::ops::ControlFlow;
+use common::contact;
 use vibrodyn_contact::{ContactParameters, HuntCrossley, RegularisedCoulomb};
-use vibrodyn_mbs::FedMachine;
 
 const G: f64 = 9.81;
 const MU: f64 = 0.4;
@@ -30,31 +28,16 @@ fn law(hysteretic: bool, v_eps: f64) -> ContactParameters {
 /// Final position along the surface after `t_end` from rest, and the mean velocity over the last
 /// 0.1 s.
 fn slide(theta: f64, v_eps: f64, t_end: f64, hysteretic: bool) -> (f64, f64) {
-    let gravity = [G * theta.sin(), -G * theta.cos()];
-    let model = trough(gravity, None);
-    let mut system = FedMachine::new(&model)
-        .with_feed(
-            "trough",
-            Box::new(column(vec![5.0], law(hysteretic, v_eps))),
-        )
-        .unwrap();
-    let (mut x_end, mut x_before) = (0.0, None);
     // Inside the band the friction is a dashpot of rate mu g cos(theta) / v_eps: keep RK4 stable.
     let rate = MU * G * theta.cos() / v_eps;
     let step = (0.5 / rate).min(1e-5);
-    run(
-        &mut system,
+    common::slide(
+        theta,
+        G,
+        law(hysteretic, v_eps),
         &format!("rk4:step_s={step:e}"),
         t_end,
-        |t, q, _| {
-            if x_before.is_none() && t >= t_end - 0.1 {
-                x_before = Some(q[0]);
-            }
-            x_end = q[0];
-            ControlFlow::Continue(())
-        },
-    );
-    (x_end, (x_end - x_before.unwrap()) / 0.1)
+    )
 }
 
 #[test]

@@ -30,19 +30,7 @@ fn law(v_r: f64, v_eps: f64) -> ContactParameters {
 /// A 5 kg layer on a fixed trough under gravity tilted by `theta`: position and mean velocity
 /// over the last 0.1 s of `t_end`.
 fn slide(theta: f64, v_eps: f64, scheme: &str, t_end: f64) -> (f64, f64) {
-    let model = trough([G * theta.sin(), -G * theta.cos()], None);
-    let mut system = FedMachine::new(&model)
-        .with_feed("trough", Box::new(column(vec![5.0], law(1e-3, v_eps))))
-        .unwrap();
-    let (mut x_end, mut x_before) = (0.0, None);
-    run(&mut system, scheme, t_end, |t, q, _| {
-        if x_before.is_none() && t >= t_end - 0.1 {
-            x_before = Some(q[0]);
-        }
-        x_end = q[0];
-        ControlFlow::Continue(())
-    });
-    (x_end, (x_end - x_before.unwrap()) / 0.1)
+    common::slide(theta, G, law(1e-3, v_eps), scheme, t_end)
 }
 
 /// With friction regularised over 1e-5 m/s the band is a dashpot of rate 3.5e5 1/s, which

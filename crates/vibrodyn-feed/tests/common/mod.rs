@@ -71,3 +71,28 @@ pub fn run(
     .unwrap();
     assert!(system.last_error.is_none());
 }
+
+/// A layer of 5 kg on a fixed trough under gravity `g` tilted by `theta` (the incline), with
+/// contact laws `contact`, integrated by `scheme` for `t_end` from rest: its final position
+/// along the surface and its mean velocity over the last 0.1 s.
+pub fn slide(
+    theta: f64,
+    g: f64,
+    contact: ContactParameters,
+    scheme: &str,
+    t_end: f64,
+) -> (f64, f64) {
+    let model = trough([g * theta.sin(), -g * theta.cos()], None);
+    let mut system = FedMachine::new(&model)
+        .with_feed("trough", Box::new(column(vec![5.0], contact)))
+        .unwrap();
+    let (mut x_end, mut x_before) = (0.0, None);
+    run(&mut system, scheme, t_end, |t, q, _| {
+        if x_before.is_none() && t >= t_end - 0.1 {
+            x_before = Some(q[0]);
+        }
+        x_end = q[0];
+        ControlFlow::Continue(())
+    });
+    (x_end, (x_end - x_before.unwrap()) / 0.1)
+}
