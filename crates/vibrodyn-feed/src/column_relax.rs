@@ -7,14 +7,17 @@
 //! which is what limits explicit steps. The splitting scheme `split_rk4` integrates everything
 //! else explicitly and these forces (the rate-dependent part `swing clamp(..)` and the whole
 //! friction) here: positions and host motion frozen, a column's velocities follow
-//! `m v' = F_rate(v)`, a system in `2 L` unknowns coupled only between neighbouring layers.
+//! `m v' = F_rate(v) - F*`, a system in `2 L` unknowns coupled only between neighbouring layers,
+//! where `F*` is the estimate of these forces that the explicit part applied (the column
+//! model's carried estimate, docs/integrators.md).
 //!
 //! It is advanced by the two-stage, L-stable, stiffly accurate SDIRK method of order 2
 //! (`gamma = 1 - 1/sqrt 2`). Each stage is a piecewise-smooth system; every clamp is on one of
 //! three pieces (below, inside or above its band). A stage first guesses the pieces (those of
 //! the column's last solve) and solves that piece's system by Newton; if the solution lies on
-//! the guessed pieces, that is the answer. Otherwise Newton runs from the stage's start on the
-//! pieces where the arguments are, each step cut where an argument first meets its band's edge
+//! the guessed pieces, that is the answer. Otherwise Newton runs on from that solution (usually
+//! next to the answer), on the pieces where the arguments are, each step cut where an argument
+//! first meets its band's edge
 //! (the Jacobian changes there; plain semi-smooth Newton with full steps cycles on stacked,
 //! nearly stuck layers), the clamp met taking the piece the step heads into. The Jacobian is
 //! block-tridiagonal (2 x 2 blocks): `O(L)` per iteration.
