@@ -185,7 +185,8 @@ pub fn step_limit_s(machine: &CompiledMachine) -> Option<f64> {
 /// The step limit of the explicit part of the splitting scheme on `machine`: its fastest
 /// period without the rates of the forces its feeds split off, over pi.
 pub fn split_step_limit_s(machine: &CompiledMachine) -> Option<f64> {
-    over_pi(machine.system().fastest_split_period())
+    use vibrodyn_integrate::SecondOrderSystem;
+    over_pi(machine.system().fastest_period_without_rate_forces())
 }
 
 fn over_pi(period_s: Option<f64>) -> Option<f64> {

@@ -394,17 +394,6 @@ impl<'a> FedMachine<'a> {
         result
     }
 
-    /// The shortest period the explicit part of `split_rk4` sees: the feeds' fastest periods
-    /// without the rates of the forces they split off
-    /// ([`FeedModel::fastest_period_without_rate_forces_s`]), if any feed reports one.
-    pub fn fastest_split_period(&self) -> Option<f64> {
-        let g = self.model.gravity();
-        self.feeds
-            .iter()
-            .filter_map(|a| a.feed.fastest_period_without_rate_forces_s(g))
-            .reduce(f64::min)
-    }
-
     /// The machine's size `R = max(1 m, largest distance of a named body point from its body's
     /// centre of mass)`, m.
     fn size_m(&self) -> f64 {
@@ -474,8 +463,14 @@ impl SecondOrderSystem for FedMachine<'_> {
         }
     }
 
+    /// The feeds' fastest periods without the rates of the forces they split off
+    /// ([`FeedModel::fastest_period_without_rate_forces_s`]), if any feed reports one.
     fn fastest_period_without_rate_forces(&self) -> Option<f64> {
-        self.fastest_split_period()
+        let g = self.model.gravity();
+        self.feeds
+            .iter()
+            .filter_map(|a| a.feed.fastest_period_without_rate_forces_s(g))
+            .reduce(f64::min)
     }
 
     fn begin_step(&mut self, t: f64, h: f64) {
